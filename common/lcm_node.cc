@@ -1,0 +1,95 @@
+#include "common/lcm_node.h"
+
+#include <atomic>
+#include <csignal>
+#include <marblebot/heartbeat_t.hpp>
+
+#include "common/log.h"
+
+namespace marblebot {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void onStopSignal(int) { g_stop.store(true); }
+
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+std::string unavailableMessage(const std::string& url) {
+  std::string message = "cannot open LCM at '" + url + "'";
+  if (url.rfind("udpm://", 0) == 0) {
+    message +=
+        ": the UDP multicast self-test failed, most often because no multicast route "
+        "exists. Fix: sudo ip link set lo multicast on && sudo ip route add 224.0.0.0/4 "
+        "dev lo (or use --lcm-url memq:// for a single process)";
+  }
+  return message;
+}
+
+}  // namespace
+
+LcmNode::LcmNode(std::string name, const std::string& url)
+    : name_(std::move(name)), lcm_(std::make_unique<lcm::LCM>(url)) {
+  if (!lcm_->good()) throw LcmUnavailable(unavailableMessage(url));
+  installStopHandlers();
+  next_heartbeat_ = std::chrono::steady_clock::now();
+}
+
+LcmNode::~LcmNode() = default;
+
+bool LcmNode::stopRequested() { return g_stop.load(); }
+void LcmNode::requestStop() { g_stop.store(true); }
+
+void LcmNode::noteDecodeError(const std::string& channel) {
+  ++counters_.decode_errors;
+  // The first few are worth a line each; after that the HEARTBEAT count tells the story.
+  if (counters_.decode_errors <= 3) {
+    logWarn("channel ", channel, ": message does not decode, dropped (",
+            counters_.decode_errors, " so far)");
+  }
+}
+
+void LcmNode::publishHeartbeat() {
+  heartbeat_t beat;
+  beat.utime = sim_utime_;
+  beat.node = name_;
+  beat.state = state_;
+  beat.last_tick = last_tick_;
+  beat.messages_in = counters_.messages_in;
+  beat.decode_errors = counters_.decode_errors;
+  beat.dropped = counters_.dropped;
+  lcm_->publish("HEARTBEAT", &beat);
+}
+
+// Liveness is paced by the wall clock on purpose: it is not a decision of the node's
+// logic, and in lockstep it must keep flowing while simulation time stands still.
+void LcmNode::heartbeatIfDue() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_heartbeat_) return;
+  publishHeartbeat();
+  next_heartbeat_ = now + std::chrono::seconds(1);
+}
+
+bool LcmNode::spinOnce(int timeout_ms) {
+  heartbeatIfDue();
+  if (stopRequested()) return false;
+  const auto until_beat = std::chrono::duration_cast<std::chrono::milliseconds>(
+      next_heartbeat_ - std::chrono::steady_clock::now());
+  const int wait = std::max(0, std::min<int>(timeout_ms, static_cast<int>(until_beat.count())));
+  if (lcm_->handleTimeout(wait) < 0) throw std::runtime_error("LCM handle failed");
+  heartbeatIfDue();
+  return !stopRequested();
+}
+
+void LcmNode::spin() {
+  while (spinOnce(100)) {
+  }
+}
+
+}  // namespace marblebot

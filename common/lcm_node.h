@@ -1,0 +1,95 @@
+// The thin LCM layer every node uses: one LCM handle, typed subscriptions that count
+// decode errors instead of crashing, HEARTBEAT at 1 Hz of wall time, and a clean exit on
+// SIGINT/SIGTERM. The logic a node runs lives in its part's library, not here.
+#pragma once
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace marblebot {
+
+// LCM could not be opened; what() says why and how to fix it.
+class LcmUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeCounters {
+  std::int64_t messages_in = 0;
+  std::int64_t decode_errors = 0;
+  std::int64_t dropped = 0;
+};
+
+class LcmNode {
+ public:
+  // Opens LCM at `url` (see resolveLcmUrl) and installs the SIGINT/SIGTERM handlers.
+  // Throws LcmUnavailable with the fix when the UDP multicast self-test fails.
+  LcmNode(std::string name, const std::string& url);
+  ~LcmNode();
+  LcmNode(const LcmNode&) = delete;
+  LcmNode& operator=(const LcmNode&) = delete;
+
+  const std::string& name() const { return name_; }
+  lcm::LCM& lcm() { return *lcm_; }
+
+  // Calls `handler` with every message on `channel` that decodes as Msg; a message that
+  // does not decode is counted as a decode error and dropped.
+  template <class Msg>
+  void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
+    lcm_->subscribe(channel, [this, channel, handler = std::move(handler)](
+                                 const lcm::ReceiveBuffer* buffer, const std::string&) {
+      Msg msg;
+      if (msg.decode(buffer->data, 0, buffer->data_size) < 0) {
+        noteDecodeError(channel);
+        return;
+      }
+      ++counters_.messages_in;
+      handler(msg);
+    });
+  }
+
+  template <class Msg>
+  void publish(const std::string& channel, const Msg& msg) {
+    lcm_->publish(channel, &msg);
+  }
+
+  // Handles at most one message, waiting up to `timeout_ms`; sends a HEARTBEAT when one is
+  // due. Returns false once a stop was requested.
+  bool spinOnce(int timeout_ms = 100);
+  // spinOnce until a stop is requested.
+  void spin();
+
+  // A message decoded but was rejected (out of range, wrong size, ...).
+  void countDropped() { ++counters_.dropped; }
+  const NodeCounters& counters() const { return counters_; }
+  // What the HEARTBEAT reports: the node's latest simulation time, tick and state.
+  void setSimTime(std::int64_t utime) { sim_utime_ = utime; }
+  void setLastTick(std::int64_t tick) { last_tick_ = tick; }
+  void setState(std::string state) { state_ = std::move(state); }
+  // Sends a HEARTBEAT now (also done at 1 Hz by spinOnce).
+  void publishHeartbeat();
+
+  // True once SIGINT or SIGTERM arrived (or requestStop was called).
+  static bool stopRequested();
+  static void requestStop();
+
+ private:
+  void noteDecodeError(const std::string& channel);
+  void heartbeatIfDue();
+
+  std::string name_;
+  std::unique_ptr<lcm::LCM> lcm_;
+  NodeCounters counters_;
+  std::int64_t sim_utime_ = 0;
+  std::int64_t last_tick_ = -1;
+  std::string state_ = "running";
+  std::chrono::steady_clock::time_point next_heartbeat_{};
+};
+
+}  // namespace marblebot

@@ -1,0 +1,1 @@
+# control: see ../DESIGN notes in docs/architecture.md; built by its issue.

@@ -1,0 +1,1 @@
+marblebot_lcmtypes()

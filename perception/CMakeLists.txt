@@ -1,0 +1,1 @@
+# perception: see ../DESIGN notes in docs/architecture.md; built by its issue.

@@ -1,0 +1,1 @@
+# planning: see ../DESIGN notes in docs/architecture.md; built by its issue.

@@ -1,0 +1,1 @@
+# sim: see ../DESIGN notes in docs/architecture.md; built by its issue.

@@ -1,0 +1,157 @@
+// Every bad world input gets an InputError that names the file and the field.
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "common/world.h"
+#include "test/common/world_fixture.h"
+
+namespace marblebot {
+namespace {
+
+using BadWorld = testing::TempWorldDir;
+
+// Loads `file` and returns the InputError it must throw.
+InputError loadError(const std::string& file) {
+  try {
+    loadWorld(file);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << file << " loaded without error";
+  return InputError("", "", "");
+}
+
+void expectError(const InputError& e, const std::string& file, const std::string& field,
+                 const std::string& words) {
+  EXPECT_EQ(e.source(), file);
+  EXPECT_EQ(e.field(), field);
+  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
+}
+
+TEST_F(BadWorld, MissingYaml) {
+  const auto e = loadError(path("nowhere.yaml"));
+  expectError(e, path("nowhere.yaml"), "", "does not exist");
+}
+
+TEST_F(BadWorld, MalformedYaml) {
+  const auto file = writeText("bad.yaml", "image: map.png\nresolution: [0.1\norigin: {\n");
+  expectError(loadError(file), file, "yaml", "parse error at line");
+}
+
+TEST_F(BadWorld, MissingImageField) {
+  const auto file = writeText("w.yaml", "resolution: 0.1\norigin: [0, 0, 0]\n");
+  expectError(loadError(file), file, "image", "missing");
+}
+
+TEST_F(BadWorld, UnreadableImage) {
+  writeText("garbage.png", "this is not a png");
+  const auto file = writeText("w.yaml", "image: garbage.png\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  expectError(loadError(file), file, "image", "cannot read image");
+}
+
+TEST_F(BadWorld, ImageThatDoesNotExist) {
+  const auto file = writeText("w.yaml", "image: absent.png\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  expectError(loadError(file), file, "image", "does not exist");
+}
+
+TEST_F(BadWorld, NonNumericResolution) {
+  writeBoxImage("map.png", 40, 20);
+  const auto file = writeText("w.yaml", "image: map.png\nresolution: fine\norigin: [0, 0, 0]\n");
+  expectError(loadError(file), file, "resolution", "expected a number, got 'fine'");
+}
+
+TEST_F(BadWorld, NonPositiveResolution) {
+  writeBoxImage("map.png", 40, 20);
+  const auto file = writeText("w.yaml", "image: map.png\nresolution: -0.1\norigin: [0, 0, 0]\n");
+  expectError(loadError(file), file, "resolution", "must be > 0");
+}
+
+TEST_F(BadWorld, NonNumericOrigin) {
+  writeBoxImage("map.png", 40, 20);
+  const auto file = writeText("w.yaml", "image: map.png\nresolution: 0.1\norigin: [0, north, 0]\n");
+  expectError(loadError(file), file, "origin[1]", "expected a number, got 'north'");
+}
+
+TEST_F(BadWorld, OriginOfTheWrongShape) {
+  writeBoxImage("map.png", 40, 20);
+  const auto file = writeText("w.yaml", "image: map.png\nresolution: 0.1\norigin: 3\n");
+  expectError(loadError(file), file, "origin", "list of 3 numbers");
+}
+
+TEST_F(BadWorld, RoomsImageOfAnotherSize) {
+  writeBoxImage("map.png", 40, 20);
+  writeRoomsImage("rooms.png", 30, 20, 10);
+  const auto file = writeText("w.yaml",
+                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\nrooms: rooms.png\n"
+                              "robot: {start: [1, 1, 0]}\n");
+  expectError(loadError(file), file, "rooms", "image is 30x20, the map is 40x20");
+}
+
+TEST_F(BadWorld, NegativeMarbleCount) {
+  const auto file = writeValidWorld();
+  const auto bad = writeText("neg.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                         "robot: {start: [1, 1, 0]}\nmarbles: {count: -3}\n");
+  (void)file;
+  expectError(loadError(bad), bad, "marbles.count", "must be >= 0, got -3");
+}
+
+TEST_F(BadWorld, NegativeMarbleRadius) {
+  writeValidWorld();
+  const auto bad = writeText("neg.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                         "robot: {start: [1, 1, 0]}\nmarbles: {radius: -0.5}\n");
+  expectError(loadError(bad), bad, "marbles.radius", "must be > 0");
+}
+
+TEST_F(BadWorld, MoreMarblesThanFit) {
+  writeValidWorld();
+  // Two rooms of 1.9 x 1.8 m hold only a handful of 0.4 m marbles.
+  const auto bad = writeText("many.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                          "robot: {start: [0.5, 1, 0]}\n"
+                                          "marbles: {count: 500, radius: 0.2}\n");
+  expectError(loadError(bad), bad, "marbles.count", "do not fit in the free space");
+}
+
+TEST_F(BadWorld, StartInsideAWall) {
+  writeValidWorld();
+  const auto bad = writeText("start.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                           "robot: {start: [2.05, 1, 0]}\nmarbles: {count: 0}\n");
+  expectError(loadError(bad), bad, "robot.start", "not in free space");
+}
+
+TEST_F(BadWorld, SpawnWeightForAnAbsentRoom) {
+  const auto file = writeValidWorld();
+  (void)file;
+  const auto bad = writeText("w2.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                        "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
+                                        "marbles: {count: 1, spawn_weights: {7: 1.0}}\n");
+  expectError(loadError(bad), bad, "marbles.spawn_weights.7", "no room with this label");
+}
+
+TEST_F(BadWorld, NegativeSpawnWeight) {
+  writeValidWorld();
+  const auto bad = writeText("w2.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                        "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
+                                        "marbles: {count: 1, spawn_weights: {1: -2}}\n");
+  expectError(loadError(bad), bad, "marbles.spawn_weights.1", "weight must be >= 0");
+}
+
+// The command-line face of the same errors: one line on stderr, exit code 2.
+TEST_F(BadWorld, ToolExitsWithCodeTwoAndOneLine) {
+  writeBoxImage("map.png", 40, 20);
+  const auto bad = writeText("w.yaml", "image: map.png\nresolution: fine\norigin: [0, 0, 0]\n");
+  const std::string err = path("stderr.txt");
+  const std::string cmd = std::string(MARBLEBOT_BIN_DIR) + "/marblebot-world " + bad + " 2>" + err +
+                          " >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(err);
+  std::string line, rest;
+  std::getline(in, line);
+  EXPECT_FALSE(std::getline(in, rest)) << "more than one line: " << rest;
+  EXPECT_NE(line.find(bad + ": resolution: expected a number"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace marblebot

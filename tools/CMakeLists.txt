@@ -1,0 +1,4 @@
+# tools: command-line tools around the stack (scripts live beside this file).
+marblebot_executable(marblebot-world
+  SOURCES world_tool.cc
+  DEPS marblebot_common nlohmann_json::nlohmann_json)
