@@ -43,6 +43,16 @@ LcmNode::LcmNode(std::string name, const std::string& url)
 
 LcmNode::~LcmNode() = default;
 
+void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string&,
+                         RawHandler* handler) {
+  (*handler)(buffer);
+}
+
+void LcmNode::subscribeRaw(const std::string& channel, RawHandler handler) {
+  handlers_.push_back(std::make_unique<RawHandler>(std::move(handler)));
+  lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
+}
+
 bool LcmNode::stopRequested() { return g_stop.load(); }
 void LcmNode::requestStop() { g_stop.store(true); }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace marblebot {
 
@@ -42,8 +43,7 @@ class LcmNode {
   // does not decode is counted as a decode error and dropped.
   template <class Msg>
   void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
-    lcm_->subscribe(channel, [this, channel, handler = std::move(handler)](
-                                 const lcm::ReceiveBuffer* buffer, const std::string&) {
+    auto raw = [this, channel, handler = std::move(handler)](const lcm::ReceiveBuffer* buffer) {
       Msg msg;
       if (msg.decode(buffer->data, 0, buffer->data_size) < 0) {
         noteDecodeError(channel);
@@ -51,8 +51,12 @@ class LcmNode {
       }
       ++counters_.messages_in;
       handler(msg);
-    });
+    };
+    subscribeRaw(channel, std::move(raw));
   }
+  // Raw bytes of every message on `channel` (no decoding, no counting).
+  void subscribeRaw(const std::string& channel,
+                    std::function<void(const lcm::ReceiveBuffer*)> handler);
 
   template <class Msg>
   void publish(const std::string& channel, const Msg& msg) {
@@ -83,8 +87,15 @@ class LcmNode {
   void noteDecodeError(const std::string& channel);
   void heartbeatIfDue();
 
+  // LCM 1.3.1 takes only plain function pointers: each handler lives here and a static
+  // trampoline calls it.
+  using RawHandler = std::function<void(const lcm::ReceiveBuffer*)>;
+  static void trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+                         RawHandler* handler);
+
   std::string name_;
   std::unique_ptr<lcm::LCM> lcm_;
+  std::vector<std::unique_ptr<RawHandler>> handlers_;
   NodeCounters counters_;
   std::int64_t sim_utime_ = 0;
   std::int64_t last_tick_ = -1;

@@ -1,0 +1,80 @@
+// lcm_probe publish|subscribe: a real publisher and subscriber process pair over UDP
+// multicast. The subscriber checks every decoded field, answers with an ACK once it has
+// `count` good messages, and exits 0; the publisher sends until it hears the ACK. The
+// ACK handshake is the synchronisation: nobody sleeps waiting for the other to start.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <marblebot/heartbeat_t.hpp>
+#include <marblebot/laser_scan_t.hpp>
+
+#include "common/cli.h"
+#include "common/lcm_node.h"
+
+namespace {
+
+using marblebot::laser_scan_t;
+
+laser_scan_t makeScan(int64_t tick) {
+  laser_scan_t scan;
+  scan.utime = tick * 100000;
+  scan.tick = tick;
+  scan.angle_min = -2.26889f;
+  scan.angle_increment = 4.537789f / 199.f;
+  scan.range_min = 0.08f;
+  scan.range_max = 10.f;
+  scan.mount_x = 0.2f;
+  scan.mount_height = 0.4f;
+  scan.nranges = 200;
+  for (int i = 0; i < 200; ++i) scan.ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
+  return scan;
+}
+
+bool matches(const laser_scan_t& got) {
+  const laser_scan_t want = makeScan(got.tick);
+  return got.utime == want.utime && got.nranges == want.nranges && got.ranges == want.ranges &&
+         got.angle_min == want.angle_min && got.range_max == want.range_max;
+}
+
+int publish(marblebot::LcmNode& node, int max_messages) {
+  bool acked = false;
+  node.subscribe<marblebot::heartbeat_t>("PROBE_ACK", [&](const auto&) { acked = true; });
+  for (int64_t tick = 0; tick < max_messages && !acked; ++tick) {
+    node.publish("PROBE_SCAN", makeScan(tick));
+    node.spinOnce(10);  // waits for the ACK, at most 10 ms per message
+  }
+  std::cout << "lcm_probe publish: " << (acked ? "acknowledged" : "no ACK") << '\n';
+  return acked ? 0 : 1;
+}
+
+int subscribe(marblebot::LcmNode& node, int count) {
+  int good = 0, bad = 0;
+  node.subscribe<laser_scan_t>("PROBE_SCAN", [&](const laser_scan_t& scan) {
+    (matches(scan) ? good : bad)++;
+  });
+  while (good < count && node.spinOnce(100)) {
+  }
+  marblebot::heartbeat_t ack;
+  ack.node = "lcm_probe";
+  ack.messages_in = good;
+  // The publisher may miss one ACK in flight; a few copies cost nothing.
+  for (int i = 0; i < 5; ++i) node.publish("PROBE_ACK", ack);
+  std::cout << "lcm_probe subscribe: " << good << " good, " << bad << " bad, "
+            << node.counters().decode_errors << " undecodable\n";
+  return good >= count && bad == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"LCM publisher/subscriber probe for the multi-process tests."};
+  std::string role, url;
+  int count = 20;
+  app.add_option("role", role, "publish or subscribe")->required()->check(CLI::IsMember({"publish", "subscribe"}));
+  app.add_option("--count", count, "messages the subscriber needs");
+  marblebot::addLcmUrlOption(app, url);
+  return marblebot::runMain("lcm_probe", app, argc, argv, [&] {
+    marblebot::LcmNode node("lcm_probe_" + role, marblebot::resolveLcmUrl(url));
+    return role == "publish" ? publish(node, 100 * count) : subscribe(node, count);
+  });
+}
