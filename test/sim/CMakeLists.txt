@@ -1,0 +1,5 @@
+foreach(piece sensors core)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${piece}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${piece}.cmake)
+  endif()
+endforeach()
