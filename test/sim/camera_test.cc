@@ -1,0 +1,250 @@
+#include "sim/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "test/sim/sensor_worlds.h"
+
+namespace marblebot::sim {
+namespace {
+
+using testing::makeGrid;
+
+// A 40 m free square at 10 cm cells, plus whatever `extra` makes wall.
+GridMap openWorld(const std::function<bool(double, double)>& extra = {}) {
+  return makeGrid(400, 400, 0.1, Vec2(-20, -20), [&](double x, double y) {
+    return std::abs(x) > 19.0 || std::abs(y) > 19.0 || (extra && extra(x, y));
+  });
+}
+
+// The robot pose that puts the camera at the world origin, looking along +x.
+Pose2D cameraAtOrigin(const CameraConfig& config) { return {-config.mount_x, 0.0, 0.0}; }
+
+bool isBlue(const RgbImage& image, int u, int v) {
+  const std::uint8_t* p = &image.rgb[3 * (static_cast<std::size_t>(v) * image.width + u)];
+  return p[2] >= 40 && p[2] > p[0] + 30 && p[2] > p[1] + 30;
+}
+
+struct Blob {
+  int count = 0;
+  double u_mean = 0, v_mean = 0;
+  int u_min = 1 << 30, u_max = -1, v_min = 1 << 30, v_max = -1;
+};
+
+Blob blueBlob(const RgbImage& image) {
+  Blob b;
+  for (int v = 0; v < image.height; ++v) {
+    for (int u = 0; u < image.width; ++u) {
+      if (!isBlue(image, u, v)) continue;
+      ++b.count;
+      b.u_mean += u, b.v_mean += v;
+      b.u_min = std::min(b.u_min, u), b.u_max = std::max(b.u_max, u);
+      b.v_min = std::min(b.v_min, v), b.v_max = std::max(b.v_max, v);
+    }
+  }
+  if (b.count > 0) b.u_mean /= b.count, b.v_mean /= b.count;
+  return b;
+}
+
+// Half the extent of a sphere's image along one axis, from the two tangent planes through
+// that axis (the sphere's exact projection): depth `along`, offset `across`.
+double projectedHalfExtent(double along, double across, double radius, double focal) {
+  const double mid = std::atan2(across, along);
+  const double half = std::asin(radius / std::hypot(along, across));
+  return 0.5 * focal * (std::tan(mid + half) - std::tan(mid - half));
+}
+
+// Offset of the centre of that extent from the projected sphere centre: perspective
+// pushes an off-axis sphere's image outwards (about 2.7 px at 3 m ahead, 1 m aside).
+double projectedCentreShift(double along, double across, double radius, double focal) {
+  const double mid = std::atan2(across, along);
+  const double half = std::asin(radius / std::hypot(along, across));
+  return -focal * (0.5 * (std::tan(mid + half) + std::tan(mid - half)) - across / along);
+}
+
+TEST(CameraTest, Intrinsics) {
+  const CameraConfig config;
+  EXPECT_NEAR(config.fx(), 160.0 / std::tan(0.5235), 1e-9);
+  EXPECT_NEAR(config.fx(), 277.1, 0.1);
+  EXPECT_EQ(config.fy(), config.fx());
+  EXPECT_EQ(config.cx(), 160.0);
+  EXPECT_EQ(config.cy(), 120.0);
+}
+
+TEST(CameraTest, NoMarbleNoBluePixel) {
+  const GridMap grid = openWorld([](double x, double y) { return x > 5 && y > -2 && y < 1; });
+  const CameraConfig config;
+  RgbImage image;
+  renderCamera(Scene{&grid, 2.0, {}}, Pose2D{0.0, 0.0, 0.2}, config, &image);
+  ASSERT_EQ(image.width, 320);
+  ASSERT_EQ(image.height, 240);
+  ASSERT_EQ(image.rgb.size(), 320u * 240u * 3u);
+  EXPECT_EQ(blueBlob(image).count, 0);
+}
+
+TEST(CameraTest, MarbleIsABlueDiscAtItsProjection) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const double r = 0.5;
+  // Camera-frame positions (forward, left) of the marble's centre.
+  const std::vector<Vec2> places = {{4.0, 0.0}, {4.0, 0.8}, {4.0, -1.0},
+                                    {6.0, 0.3}, {2.5, 0.0}, {8.0, -2.0}};
+  for (const Vec2& at : places) {
+    RgbImage image;
+    renderCamera(Scene{&grid, 2.0, {{1, at, r}}}, cameraAtOrigin(config), config, &image);
+    const Blob blob = blueBlob(image);
+    const double z = r - config.mount_height;
+    const double u = config.cx() - config.fx() * at.y() / at.x();
+    const double v = config.cy() - config.fy() * z / at.x();
+    ASSERT_GT(blob.count, 0) << at.transpose();
+    EXPECT_NEAR(blob.u_mean, u, 2.0) << at.transpose();
+    EXPECT_NEAR(blob.v_mean, v, 2.0) << at.transpose();
+    // Stricter: the centre of the exact projection (within half a pixel).
+    EXPECT_NEAR(blob.u_mean, u + projectedCentreShift(at.x(), at.y(), r, config.fx()), 0.5);
+    EXPECT_NEAR(blob.v_mean, v + projectedCentreShift(at.x(), z, r, config.fy()), 0.5);
+    const double expected_w = projectedHalfExtent(at.x(), at.y(), r, config.fx());
+    const double expected_h = projectedHalfExtent(at.x(), z, r, config.fy());
+    EXPECT_NEAR(0.5 * (blob.u_max - blob.u_min + 1), expected_w, 2.0) << at.transpose();
+    EXPECT_NEAR(0.5 * (blob.v_max - blob.v_min + 1), expected_h, 2.0) << at.transpose();
+    // A disc: its area matches the ellipse of those half-extents (filled, not a ring).
+    EXPECT_NEAR(blob.count, std::numbers::pi * expected_w * expected_h,
+                0.05 * std::numbers::pi * expected_w * expected_h)
+        << at.transpose();
+  }
+}
+
+TEST(CameraTest, MarbleFollowsTheRobotPose) {
+  // The same relative geometry from a rotated, translated robot gives the same picture.
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const Pose2D robot{3.0, -2.0, 2.0};
+  const Vec2 world = toParent(compose(robot, Pose2D{config.mount_x, 0, 0}), Vec2(4.0, 0.5));
+  RgbImage moved, reference;
+  renderCamera(Scene{&grid, 2.0, {{1, world, 0.5}}}, robot, config, &moved);
+  renderCamera(Scene{&grid, 2.0, {{1, Vec2(4.0, 0.5), 0.5}}}, cameraAtOrigin(config), config,
+               &reference);
+  const Blob a = blueBlob(moved), b = blueBlob(reference);
+  ASSERT_GT(a.count, 0);
+  EXPECT_NEAR(a.u_mean, b.u_mean, 0.5);
+  EXPECT_NEAR(a.v_mean, b.v_mean, 0.5);
+  EXPECT_NEAR(a.count, b.count, 0.02 * b.count);
+}
+
+TEST(CameraTest, MarbleBehindAWallDoesNotAppear) {
+  const auto slab = [](double x, double y) { return x > 2.0 && x < 2.3 && std::abs(y) < 3.0; };
+  const GridMap walled = openWorld(slab);
+  const GridMap open = openWorld();
+  const CameraConfig config;
+  for (const Vec2& at : {Vec2(5.0, 0.0), Vec2(3.0, 1.0), Vec2(8.0, -1.5)}) {
+    RgbImage image;
+    renderCamera(Scene{&open, 2.0, {{1, at, 0.5}}}, cameraAtOrigin(config), config, &image);
+    EXPECT_GT(blueBlob(image).count, 100) << "control, " << at.transpose();
+    renderCamera(Scene{&walled, 2.0, {{1, at, 0.5}}}, cameraAtOrigin(config), config, &image);
+    EXPECT_EQ(blueBlob(image).count, 0) << at.transpose();
+  }
+}
+
+TEST(CameraTest, MarblePartlyBehindAWallEdgeIsCut) {
+  // A wall ending at y = 0 hides the marble's right half (y < 0 is to the right).
+  const GridMap grid = openWorld([](double x, double y) { return x > 2.0 && x < 2.3 && y < 0; });
+  const GridMap open = openWorld();
+  const CameraConfig config;
+  RgbImage cut, whole;
+  const Scene scene_cut{&grid, 2.0, {{1, Vec2(5.0, 0.0), 0.5}}};
+  renderCamera(scene_cut, cameraAtOrigin(config), config, &cut);
+  renderCamera(Scene{&open, 2.0, {{1, Vec2(5.0, 0.0), 0.5}}}, cameraAtOrigin(config), config,
+               &whole);
+  const Blob c = blueBlob(cut), w = blueBlob(whole);
+  EXPECT_NEAR(c.count, 0.5 * w.count, 0.05 * w.count);
+  EXPECT_LE(c.u_max, static_cast<int>(config.cx()));
+  EXPECT_EQ(c.u_min, w.u_min);
+}
+
+TEST(CameraTest, NearerMarbleOccludesTheFarther) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const SceneMarble near{1, Vec2(3.0, 0.0), 0.5};
+  const SceneMarble far{2, Vec2(6.0, 0.6), 0.5};
+  const Pose2D robot = cameraAtOrigin(config);
+  RgbImage image, swapped, alone_near, alone_far;
+  CameraTruth truth, truth_near, truth_far;
+  renderCamera(Scene{&grid, 2.0, {near, far}}, robot, config, &image, &truth);
+  renderCamera(Scene{&grid, 2.0, {far, near}}, robot, config, &swapped);
+  renderCamera(Scene{&grid, 2.0, {near}}, robot, config, &alone_near, &truth_near);
+  renderCamera(Scene{&grid, 2.0, {far}}, robot, config, &alone_far, &truth_far);
+  EXPECT_EQ(image.rgb, swapped.rgb);  // drawing order does not matter
+
+  int overlap = 0, far_visible = 0, far_alone = 0;
+  for (std::size_t i = 0; i < truth.marble_id.size(); ++i) {
+    const bool n = truth_near.marble_id[i] == 1, f = truth_far.marble_id[i] == 2;
+    if (n && f) {
+      ++overlap;
+      ASSERT_EQ(truth.marble_id[i], 1) << "pixel " << i;
+      ASSERT_LT(truth.depth[i], truth_far.depth[i]);
+    }
+    far_alone += f;
+    far_visible += truth.marble_id[i] == 2;
+  }
+  EXPECT_GT(overlap, 200);
+  EXPECT_GT(far_visible, 100);
+  EXPECT_EQ(far_visible, far_alone - overlap);
+
+  // Depth at the pixel of the near marble's centre: the analytic ray–sphere distance.
+  const int u = static_cast<int>(config.cx()),
+            v = static_cast<int>(std::lround(config.cy() - config.fy() * 0.15 / 3.0));
+  const double b = -(v - config.cy()) / config.fy();
+  const Eigen::Vector3d ray(1.0, 0.0, b), centre(3.0, 0.0, 0.15);
+  const double dp = ray.dot(centre), dd = ray.squaredNorm();
+  const double s = (dp - std::sqrt(dp * dp - dd * (centre.squaredNorm() - 0.25))) / dd;
+  EXPECT_NEAR(truth.depth[static_cast<std::size_t>(v) * config.width + u], s, 1e-5);
+  EXPECT_TRUE(isBlue(image, u, v));
+}
+
+TEST(CameraTest, WallTopRowMatchesProjection) {
+  const CameraConfig config;
+  for (const double distance : {4.0, 5.0, 7.3, 12.0}) {
+    const GridMap grid = openWorld([&](double x, double) { return x > distance; });
+    RgbImage image;
+    CameraTruth truth;
+    renderCamera(Scene{&grid, 2.0, {}}, cameraAtOrigin(config), config, &image, &truth);
+    const int u = static_cast<int>(config.cx());  // the column on the optical axis
+    const double top = config.cy() - config.fy() * (2.0 - config.mount_height) / distance;
+    const double bottom = config.cy() + config.fy() * config.mount_height / distance;
+    int first_wall = -1, last_wall = -1;
+    for (int v = 0; v < config.height; ++v) {
+      const std::size_t i = static_cast<std::size_t>(v) * config.width + u;
+      if (std::abs(truth.depth[i] - distance) < 1e-6) {
+        if (first_wall < 0) first_wall = v;
+        last_wall = v;
+      }
+    }
+    EXPECT_NEAR(first_wall, top, 1.0) << distance;
+    EXPECT_NEAR(last_wall, bottom, 1.0) << distance;
+    // Above: the ceiling colour; at the top row: a wall grey.
+    const std::uint8_t* above =
+        &image.rgb[3 * (static_cast<std::size_t>(first_wall - 1) * config.width + u)];
+    const std::uint8_t* wall =
+        &image.rgb[3 * (static_cast<std::size_t>(first_wall) * config.width + u)];
+    EXPECT_NE(above[0], wall[0]);
+    EXPECT_EQ(wall[0], wall[1]);
+    EXPECT_EQ(wall[1], wall[2]);
+  }
+}
+
+TEST(CameraTest, WallTallerThanTheViewFillsTheColumn) {
+  const CameraConfig config;
+  // Half a metre away the 2 m wall covers the whole column.
+  const GridMap grid = openWorld([](double x, double) { return x > 0.5; });
+  CameraTruth truth;
+  RgbImage image;
+  renderCamera(Scene{&grid, 2.0, {}}, cameraAtOrigin(config), config, &image, &truth);
+  for (int v = 0; v < config.height; ++v) {
+    EXPECT_NEAR(truth.depth[static_cast<std::size_t>(v) * config.width + 160], 0.5, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace marblebot::sim

@@ -1,0 +1,256 @@
+#include "sim/lidar.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "sim/ray_casting.h"
+#include "test/sim/sensor_worlds.h"
+
+namespace marblebot::sim {
+namespace {
+
+using testing::Box;
+using testing::makeGrid;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = std::numbers::pi;
+
+// The box world: 5 m × 4 m at 5 cm cells, a one-cell wall all round and a solid block.
+// Free space is `kInner` minus `kBlock`; both are cell-aligned, so the analytic ranges
+// below are exact.
+const Box kInner{-2.45, -1.95, 2.45, 1.95};
+const Box kBlock{0.5, 0.5, 1.0, 1.2};
+
+GridMap boxWorld() {
+  return makeGrid(100, 80, 0.05, Vec2(-2.5, -2.0), [](double x, double y) {
+    return !kInner.contains(x, y) || kBlock.contains(x, y);
+  });
+}
+
+// Ray leaving the inside of `box`: distance to its boundary.
+double exitDistance(const Box& box, const Vec2& o, const Vec2& d) {
+  double t = kInf;
+  if (d.x() > 0) t = std::min(t, (box.x1 - o.x()) / d.x());
+  if (d.x() < 0) t = std::min(t, (box.x0 - o.x()) / d.x());
+  if (d.y() > 0) t = std::min(t, (box.y1 - o.y()) / d.y());
+  if (d.y() < 0) t = std::min(t, (box.y0 - o.y()) / d.y());
+  return t;
+}
+
+// Ray from outside `box`: distance to where it enters (slab method), +inf if it misses.
+double entryDistance(const Box& box, const Vec2& o, const Vec2& d) {
+  double near = 0.0, far = kInf;
+  const double lo[2] = {box.x0, box.y0}, hi[2] = {box.x1, box.y1};
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return kInf;
+      continue;
+    }
+    double t0 = (lo[k] - o[k]) / d[k], t1 = (hi[k] - o[k]) / d[k];
+    if (t0 > t1) std::swap(t0, t1);
+    near = std::max(near, t0);
+    far = std::min(far, t1);
+  }
+  return near <= far ? near : kInf;
+}
+
+double analyticBoxRange(const Vec2& o, const Vec2& d) {
+  return std::min(exitDistance(kInner, o, d), entryDistance(kBlock, o, d));
+}
+
+bool inFreeSpace(const Vec2& p, double margin) {
+  const Box inner{kInner.x0 + margin, kInner.y0 + margin, kInner.x1 - margin, kInner.y1 - margin};
+  const Box block{kBlock.x0 - margin, kBlock.y0 - margin, kBlock.x1 + margin, kBlock.y1 + margin};
+  return inner.contains(p.x(), p.y()) && !block.contains(p.x(), p.y());
+}
+
+LidarConfig exactLidar() {
+  LidarConfig config;
+  config.noise_sigma = 0.0;
+  return config;
+}
+
+TEST(LidarTest, BoxWorldRangesMatchAnalyticForManyPoses) {
+  const GridMap grid = boxWorld();
+  const Scene scene{&grid, 2.0, {}};
+  const LidarConfig config = exactLidar();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(-2.4, 2.4), uy(-1.9, 1.9), ut(-kPi, kPi);
+  int poses = 0, beams_checked = 0;
+  std::vector<float> ranges;
+  while (poses < 300) {
+    const Pose2D robot{ux(rng), uy(rng), ut(rng)};
+    const Pose2D sensor = compose(robot, Pose2D{config.mount_x, 0.0, 0.0});
+    if (!inFreeSpace(sensor.position(), 0.1)) continue;
+    ++poses;
+    castScan(scene, robot, config, nullptr, &ranges);
+    ASSERT_EQ(ranges.size(), 200u);
+    for (int i = 0; i < config.beams; ++i) {
+      const double angle = sensor.theta + config.angle_min + i * config.angleIncrement();
+      const double expected =
+          analyticBoxRange(sensor.position(), Vec2(std::cos(angle), std::sin(angle)));
+      ASSERT_NEAR(ranges[i], expected, 1e-3)
+          << "pose " << robot.x << "," << robot.y << "," << robot.theta << " beam " << i;
+      ++beams_checked;
+    }
+  }
+  EXPECT_EQ(beams_checked, 300 * 200);
+}
+
+TEST(LidarTest, GrazingRaysMatchAnalytic) {
+  const GridMap grid = boxWorld();
+  const Scene scene{&grid, 2.0, {}};
+  // Rays nearly parallel to the walls and to the block's faces, and through its corners.
+  const std::vector<Vec2> origins = {{-2.0, 1.9},  {-2.4, 1.2 + 1e-4}, {0.0, 0.0},
+                                     {0.75, -1.9}, {1.0 + 1e-4, -1.0}, {-1.0, 0.5 - 1e-4}};
+  const std::vector<double> angles = {0.0,
+                                      1e-6,
+                                      -1e-6,
+                                      1e-3,
+                                      -1e-3,
+                                      kPi / 2,
+                                      kPi / 2 + 1e-6,
+                                      kPi / 2 - 1e-3,
+                                      kPi,
+                                      kPi - 1e-5,
+                                      -kPi / 2 + 1e-4,
+                                      0.01,
+                                      -0.01,
+                                      std::atan2(1.2, 1.0),
+                                      std::atan2(0.5, 0.5)};
+  for (const Vec2& o : origins) {
+    for (const double a : angles) {
+      const Vec2 d(std::cos(a), std::sin(a));
+      const double expected = analyticBoxRange(o, d);
+      EXPECT_NEAR(castRay(scene, o, d, 0.4, 20.0), expected, 1e-6)
+          << "origin " << o.transpose() << " angle " << a;
+    }
+  }
+}
+
+TEST(LidarTest, MarbleInFrontReadsItsSectionCircle) {
+  const GridMap grid = boxWorld();
+  const double radius = 0.5;
+  const Scene scene{&grid, 2.0, {{3, Vec2(0.2, -0.5), radius}}};
+  const LidarConfig config = exactLidar();
+  const Pose2D robot{-1.0, -0.5, 0.0};
+  const Vec2 sensor(-0.8, -0.5);
+  const double section = std::sqrt(radius * radius - std::pow(config.mount_height - radius, 2));
+  EXPECT_NEAR(sphereSectionRadius(radius, config.mount_height), section, 1e-12);
+  // Straight ahead: the circle's near point.
+  EXPECT_NEAR(castRay(scene, sensor, Vec2(1, 0), config.mount_height, 10.0), 1.0 - section, 1e-9);
+
+  std::vector<float> ranges;
+  castScan(scene, robot, config, nullptr, &ranges);
+  int marble_beams = 0;
+  for (int i = 0; i < config.beams; ++i) {
+    const double angle = config.angle_min + i * config.angleIncrement();
+    const Vec2 d(std::cos(angle), std::sin(angle));
+    const Vec2 oc = Vec2(0.2, -0.5) - sensor;
+    const double b = oc.dot(d), c = oc.squaredNorm() - section * section;
+    double expected = analyticBoxRange(sensor, d);
+    if (b > 0 && b * b - c >= 0) {
+      expected = std::min(expected, b - std::sqrt(b * b - c));
+      ++marble_beams;
+    }
+    ASSERT_NEAR(ranges[i], expected, 1e-3) << "beam " << i;
+  }
+  // The section subtends 2·asin(0.49/1.0) ≈ 58°: about 44 beams of 1.3°.
+  EXPECT_GE(marble_beams, 40);
+  EXPECT_LE(marble_beams, 48);
+}
+
+TEST(LidarTest, BeamAboveTheMarbleSeesTheWallBehind) {
+  const GridMap grid = boxWorld();
+  const Scene scene{&grid, 2.0, {{0, Vec2(0.2, -0.5), 0.5}}};
+  const Vec2 sensor(-0.8, -0.5);
+  EXPECT_NEAR(castRay(scene, sensor, Vec2(1, 0), 1.0, 10.0), 2.45 + 0.8, 1e-9);
+  EXPECT_NEAR(castRay(scene, sensor, Vec2(1, 0), 0.999, 10.0),
+              1.0 - std::sqrt(0.25 - 0.499 * 0.499), 1e-9);
+}
+
+TEST(LidarTest, NothingWithinRangeReadsInfinity) {
+  // A 30 m free square: from its centre every wall is 14–15 m away, beyond range_max.
+  const GridMap grid = makeGrid(300, 300, 0.1, Vec2(-15, -15), [](double x, double y) {
+    return std::abs(x) > 14.0 || std::abs(y) > 14.0;
+  });
+  const LidarConfig config = exactLidar();
+  const Pose2D robot{-0.2, 0.0, 0.0};  // sensor at the origin
+  std::vector<float> ranges;
+
+  Scene far_marble{&grid, 2.0, {{1, Vec2(10.6, 0.0), 0.5}}};  // section's near side 10.11 m
+  castScan(far_marble, robot, config, nullptr, &ranges);
+  for (float r : ranges) EXPECT_TRUE(std::isinf(r) && r > 0) << r;
+
+  Scene near_marble{&grid, 2.0, {{1, Vec2(9.0, 0.0), 0.5}}};
+  castScan(near_marble, robot, config, nullptr, &ranges);
+  int finite = 0;
+  for (float r : ranges) {
+    if (std::isfinite(r)) {
+      ++finite;
+      EXPECT_LE(r, config.range_max);
+      EXPECT_GE(r, 9.0 - 0.49);
+    }
+  }
+  EXPECT_GT(finite, 0);
+  EXPECT_TRUE(std::isinf(castRay(far_marble, Vec2::Zero(), Vec2(1, 0), 0.4, 10.0)));
+}
+
+TEST(LidarTest, HitNearerThanRangeMinReadsRangeMin) {
+  const GridMap grid = boxWorld();
+  const Scene scene{&grid, 2.0, {}};
+  const LidarConfig config = exactLidar();
+  // Sensor 3 cm short of the east wall, facing it.
+  const Pose2D robot{2.45 - 0.03 - config.mount_x, 0.0, 0.0};
+  std::vector<float> ranges;
+  castScan(scene, robot, config, nullptr, &ranges);
+  EXPECT_FLOAT_EQ(ranges[100], static_cast<float>(config.range_min));
+}
+
+TEST(LidarTest, NoiseHasTheConfiguredSigmaAndIsReproducible) {
+  const GridMap grid = boxWorld();
+  const Scene scene{&grid, 2.0, {}};
+  LidarConfig config;
+  config.noise_sigma = 0.01;
+  const Pose2D robot{-1.0, -1.0, 0.3};
+  std::vector<float> exact, noisy, again;
+  castScan(scene, robot, exactLidar(), nullptr, &exact);
+  std::mt19937_64 rng(42);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int scan = 0; scan < 200; ++scan) {
+    castScan(scene, robot, config, &rng, &noisy);
+    for (int i = 0; i < config.beams; ++i) {
+      const double e = noisy[i] - exact[i];
+      sum += e, sum2 += e * e, ++n;
+    }
+  }
+  const double mean = sum / n;
+  const double sigma = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 3e-4);
+  EXPECT_NEAR(sigma, 0.01, 3e-4);  // standard error of sigma here is about 4e-5
+
+  std::mt19937_64 a(5), b(5);
+  castScan(scene, robot, config, &a, &noisy);
+  castScan(scene, robot, config, &b, &again);
+  EXPECT_EQ(noisy, again);
+  // No RNG or sigma 0: exact.
+  castScan(scene, robot, config, nullptr, &again);
+  EXPECT_EQ(again, exact);
+}
+
+TEST(LidarTest, OutsideTheImageIsWall) {
+  // A free grid with no wall cells at all: the image border stops every beam.
+  const GridMap grid = makeGrid(40, 20, 0.1, Vec2(0, 0), [](double, double) { return false; });
+  const Scene scene{&grid, 2.0, {}};
+  EXPECT_NEAR(castRay(scene, Vec2(1.0, 1.0), Vec2(1, 0), 0.4, 10.0), 3.0, 1e-9);
+  EXPECT_NEAR(castRay(scene, Vec2(1.0, 1.0), Vec2(0, -1), 0.4, 10.0), 1.0, 1e-9);
+  EXPECT_EQ(castRay(scene, Vec2(-1.0, 1.0), Vec2(1, 0), 0.4, 10.0), 0.0);
+}
+
+}  // namespace
+}  // namespace marblebot::sim
