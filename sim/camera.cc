@@ -54,7 +54,7 @@ CameraFrame cameraFrame(const Pose2D& robot, const CameraConfig& config) {
 
 std::uint8_t wallGrey(const WallHit& hit) {
   const double base = hit.face == WallFace::kYFace ? kWallGreyYFace : kWallGreyXFace;
-  return static_cast<std::uint8_t>(std::lround(base / (1.0 + hit.distance / kWallFadeDistance)));
+  return static_cast<std::uint8_t>(base / (1.0 + hit.distance / kWallFadeDistance) + 0.5);
 }
 
 // One 2D traversal per column: walls are vertical extrusions, so the first wall cell
@@ -145,13 +145,39 @@ bool coverInterval(double along, double across, double radius, double focal, dou
   return *lo <= *hi;
 }
 
-// Exact ray–sphere intersection for every pixel of the marble's projected bounding box;
-// a pixel takes the marble when the sphere is nearer than the background and than any
-// marble already drawn there (`depth` holds the marbles drawn so far).
+// The columns [*lo, *hi] where row b's rays can meet the sphere `p`, radius r: the rays
+// (1, a, b) meet it where a quadratic in a is non-negative, so each row's span is exact
+// and the per-pixel test below only runs on (almost) hit pixels.
+void rowSpan(const Eigen::Vector3d& p, double c, double b, const CameraConfig& config, int* lo,
+             int* hi) {
+  const double k = p.x() + b * p.z();
+  const double qa = p.y() * p.y() - c;
+  if (qa >= 0.0) return;  // unbounded span (very near sphere): keep the bounding box
+  const double qb = k * p.y();
+  const double qc = k * k - (1.0 + b * b) * c;
+  const double disc = qb * qb - qa * qc;
+  if (disc < 0.0) {
+    *lo = 1, *hi = 0;  // empty
+    return;
+  }
+  const double sq = std::sqrt(disc);
+  const double a_min = (-qb + sq) / qa, a_max = (-qb - sq) / qa;  // qa < 0
+  // One pixel of margin each side; the exact per-pixel test decides.
+  const double first = std::floor(config.cx() - config.fx() * a_max) - 1.0;
+  const double last = std::ceil(config.cx() - config.fx() * a_min) + 1.0;
+  *lo = std::max(*lo, static_cast<int>(std::max(first, -1.0)));
+  *hi = std::min(*hi, static_cast<int>(std::min(last, config.width + 1.0)));
+}
+
+std::uint8_t toByte(double x) { return static_cast<std::uint8_t>(x + 0.5); }  // x in [0, 255]
+
+// Exact ray–sphere intersection for every pixel of the marble's projected outline; a
+// pixel takes the marble when the sphere is nearer than the background (walls, floor)
+// and than any marble already drawn there (`depth` holds the marbles drawn so far).
 void drawMarble(const SceneMarble& marble, const CameraFrame& cam, const CameraConfig& config,
-                const std::vector<Column>& columns, const std::vector<double>& column_a,
-                const Eigen::Vector3d& light, RgbImage* image, std::vector<float>* depth,
-                std::vector<int>* ids) {
+                double wall_height, const std::vector<Column>& columns,
+                const std::vector<double>& column_a, const Eigen::Vector3d& light, RgbImage* image,
+                std::vector<float>* depth, std::vector<int>* ids) {
   const Vec2 rel = marble.position - cam.position;
   const double r = marble.radius;
   // Sphere centre in camera coordinates: X forward, Y left, Z up.
@@ -164,16 +190,23 @@ void drawMarble(const SceneMarble& marble, const CameraFrame& cam, const CameraC
   }
   const double c = p.squaredNorm() - r * r;
   if (c <= 0.0) return;  // camera inside the marble: nothing sensible to draw
+  // Behind the walls of every column it spans (and not tall enough to show over them).
+  if (2.0 * r <= wall_height) {
+    double farthest_wall = 0.0;
+    for (int u = u_lo; u <= u_hi; ++u) farthest_wall = std::max(farthest_wall, columns[u].depth);
+    if (p.x() - r >= farthest_wall) return;
+  }
   const double fy = config.fy();
   for (int v = v_lo; v <= v_hi; ++v) {
     const double b = -(v - config.cy()) / fy;
     const double floor_depth = floorDepth(v, config, cam.height);
-    for (int u = u_lo; u <= u_hi; ++u) {
+    int lo = u_lo, hi = u_hi;
+    rowSpan(p, c, b, config, &lo, &hi);
+    for (int u = lo; u <= hi; ++u) {
       const double a = column_a[u];
       const Eigen::Vector3d ray(1.0, a, b);  // unit depth along the optical axis
-      const double dd = ray.squaredNorm();
       const double dp = ray.dot(p);
-      const double disc = dp * dp - dd * c;
+      const double disc = dp * dp - ray.squaredNorm() * c;
       if (disc < 0.0 || dp <= 0.0) continue;
       const double s = c / (dp + std::sqrt(disc));  // nearer root, stable form
       if (s > config.clip_far) continue;
@@ -186,9 +219,7 @@ void drawMarble(const SceneMarble& marble, const CameraFrame& cam, const CameraC
       const Eigen::Vector3d normal = (s * ray - p) / r;
       const double shade = kAmbient + (1.0 - kAmbient) * std::max(0.0, normal.dot(light));
       std::uint8_t* out = &image->rgb[3 * pixel];
-      for (int k = 0; k < 3; ++k) {
-        out[k] = static_cast<std::uint8_t>(std::lround(config.marble_colour[k] * shade));
-      }
+      for (int k = 0; k < 3; ++k) out[k] = toByte(config.marble_colour[k] * shade);
     }
   }
 }
@@ -233,7 +264,7 @@ void renderCamera(const Scene& scene, const Pose2D& robot, const CameraConfig& c
   const Eigen::Vector3d light(world_light.head<2>().dot(cam.forward),
                               world_light.head<2>().dot(cam.left), world_light.z());
   for (const SceneMarble& marble : scene.marbles) {
-    drawMarble(marble, cam, config, columns, column_a, light, image, depth,
+    drawMarble(marble, cam, config, scene.wall_height, columns, column_a, light, image, depth,
                truth ? &truth->marble_id : nullptr);
   }
 }
