@@ -15,9 +15,9 @@ std::string resolveLcmUrl(const std::string& flag_value) {
 }
 
 void addLcmUrlOption(CLI::App& app, std::string& url) {
-  app.add_option("--lcm-url", url,
-                 std::string("LCM provider URL (default: $LCM_DEFAULT_URL, else ") +
-                     kDefaultLcmUrl + ")");
+  app.add_option(
+      "--lcm-url", url,
+      std::string("LCM provider URL (default: $LCM_DEFAULT_URL, else ") + kDefaultLcmUrl + ")");
 }
 
 int runMain(const std::string& name, CLI::App& app, int argc, char** argv,

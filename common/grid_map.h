@@ -36,8 +36,7 @@ class GridMap {
   }
   // Everything outside the image is wall (the reference bigworld is open at its border).
   Cell at(Pixel p) const {
-    return contains(p) ? cells_[static_cast<std::size_t>(p.row) * width_ + p.col]
-                       : Cell::kOccupied;
+    return contains(p) ? cells_[static_cast<std::size_t>(p.row) * width_ + p.col] : Cell::kOccupied;
   }
   Cell at(const Vec2& world) const { return at(worldToPixel(world)); }
   bool isFree(const Vec2& world) const { return at(world) == Cell::kFree; }

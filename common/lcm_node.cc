@@ -60,8 +60,8 @@ void LcmNode::noteDecodeError(const std::string& channel) {
   ++counters_.decode_errors;
   // The first few are worth a line each; after that the HEARTBEAT count tells the story.
   if (counters_.decode_errors <= 3) {
-    logWarn("channel ", channel, ": message does not decode, dropped (",
-            counters_.decode_errors, " so far)");
+    logWarn("channel ", channel, ": message does not decode, dropped (", counters_.decode_errors,
+            " so far)");
   }
 }
 

@@ -3,11 +3,10 @@
 // SIGINT/SIGTERM. The logic a node runs lives in its part's library, not here.
 #pragma once
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>

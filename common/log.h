@@ -25,12 +25,20 @@ void logAt(LogLevel level, const Args&... args) {
   logLine(level, out.str());
 }
 template <class... Args>
-void logInfo(const Args&... args) { logAt(LogLevel::kInfo, args...); }
+void logInfo(const Args&... args) {
+  logAt(LogLevel::kInfo, args...);
+}
 template <class... Args>
-void logWarn(const Args&... args) { logAt(LogLevel::kWarn, args...); }
+void logWarn(const Args&... args) {
+  logAt(LogLevel::kWarn, args...);
+}
 template <class... Args>
-void logError(const Args&... args) { logAt(LogLevel::kError, args...); }
+void logError(const Args&... args) {
+  logAt(LogLevel::kError, args...);
+}
 template <class... Args>
-void logDebug(const Args&... args) { logAt(LogLevel::kDebug, args...); }
+void logDebug(const Args&... args) {
+  logAt(LogLevel::kDebug, args...);
+}
 
 }  // namespace marblebot

@@ -81,8 +81,12 @@ cv::Mat readGreyImage(const fs::path& image_path, const std::string& file,
   // Grey level = mean of the colour channels; alpha is ignored (map_server does the same).
   cv::Mat grey;
   switch (eight_bit.channels()) {
-    case 1: grey = eight_bit; break;
-    case 2: cv::extractChannel(eight_bit, grey, 0); break;
+    case 1:
+      grey = eight_bit;
+      break;
+    case 2:
+      cv::extractChannel(eight_bit, grey, 0);
+      break;
     case 3:
     case 4: {
       std::vector<cv::Mat> planes;
@@ -227,12 +231,15 @@ World loadYamlWorld(const std::string& path) {
   if (!(resolution > 0.0)) throw InputError(path, "resolution", "must be > 0");
   if (!root["origin"]) throw InputError(path, "origin", "missing");
   const auto origin = readNumbers(root["origin"], path, "origin", 3);
-  if (origin[2] != 0.0) throw InputError(path, "origin", "a rotated map (yaw != 0) is not supported");
+  if (origin[2] != 0.0)
+    throw InputError(path, "origin", "a rotated map (yaw != 0) is not supported");
 
   Thresholds t;
-  if (root["occupied_thresh"]) t.occupied = readNumber(root["occupied_thresh"], path, "occupied_thresh");
+  if (root["occupied_thresh"])
+    t.occupied = readNumber(root["occupied_thresh"], path, "occupied_thresh");
   if (root["free_thresh"]) t.free = readNumber(root["free_thresh"], path, "free_thresh");
-  if (t.occupied < 0 || t.occupied > 1) throw InputError(path, "occupied_thresh", "must be in 0..1");
+  if (t.occupied < 0 || t.occupied > 1)
+    throw InputError(path, "occupied_thresh", "must be in 0..1");
   if (t.free < 0 || t.free > t.occupied) {
     throw InputError(path, "free_thresh", "must be in 0..occupied_thresh");
   }
@@ -245,8 +252,8 @@ World loadYamlWorld(const std::string& path) {
   World world;
   world.name = fs::path(path).stem().string();
   world.source = path;
-  world.grid = gridFromImage(readGreyImage(image, path, "image"), resolution,
-                             Vec2{origin[0], origin[1]}, t);
+  world.grid =
+      gridFromImage(readGreyImage(image, path, "image"), resolution, Vec2{origin[0], origin[1]}, t);
 
   if (root["rooms"]) {
     const fs::path rooms = dir / readString(root["rooms"], path, "rooms");

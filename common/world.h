@@ -39,20 +39,20 @@ class RoomMap {
 
 struct MarbleSpec {
   int count = 20;
-  double radius = 0.5;                    // m
+  double radius = 0.5;                            // m
   std::array<std::uint8_t, 3> colour{0, 0, 204};  // RGB
-  std::map<int, double> spawn_weights;    // room label -> weight; empty = uniform by area
+  std::map<int, double> spawn_weights;            // room label -> weight; empty = uniform by area
 };
 
 struct Room {
   int label = 0;
-  double area = 0.0;    // free area, m²
-  Vec2 centroid;        // of the room's free cells
+  double area = 0.0;  // free area, m²
+  Vec2 centroid;      // of the room's free cells
 };
 
 struct World {
-  std::string name;         // file stem, e.g. "bigworld"
-  std::string source;       // the file it was loaded from
+  std::string name;    // file stem, e.g. "bigworld"
+  std::string source;  // the file it was loaded from
   GridMap grid;
   RoomMap rooms;
   double wall_height = 2.0;  // m

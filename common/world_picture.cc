@@ -26,8 +26,8 @@ cv::Point pictureAt(const World& world, const cv::Mat& picture, const Vec2& p) {
   const double scale = static_cast<double>(picture.cols) / world.grid.width();
   const Vec2 o = world.grid.origin();
   return {static_cast<int>(std::lround((p.x() - o.x()) / world.grid.resolution() * scale)),
-          static_cast<int>(std::lround(picture.rows - (p.y() - o.y()) /
-                                                          world.grid.resolution() * scale))};
+          static_cast<int>(
+              std::lround(picture.rows - (p.y() - o.y()) / world.grid.resolution() * scale))};
 }
 
 cv::Mat drawWorld(const World& world, int target_width) {
@@ -62,10 +62,10 @@ cv::Mat drawWorld(const World& world, int target_width) {
   }
   const Pose2D& s = world.robot_start;
   const double arrow = std::max(1.0, 0.03 * std::max(grid.widthMetres(), grid.heightMetres()));
-  cv::arrowedLine(picture, pictureAt(world, picture, s.position()),
-                  pictureAt(world, picture,
-                            s.position() + arrow * Vec2(std::cos(s.theta), std::sin(s.theta))),
-                  cv::Scalar(0, 0, 220), 2, cv::LINE_AA, 0, 0.35);
+  cv::arrowedLine(
+      picture, pictureAt(world, picture, s.position()),
+      pictureAt(world, picture, s.position() + arrow * Vec2(std::cos(s.theta), std::sin(s.theta))),
+      cv::Scalar(0, 0, 220), 2, cv::LINE_AA, 0, 0.35);
   return picture;
 }
 

@@ -1,10 +1,9 @@
 // marblebot-world: loads a world, prints what it holds, and draws it to a PNG.
 // The quick way to check a world file, and the source of the world pictures in docs/.
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "common/cli.h"
 #include "common/input_error.h"
@@ -39,18 +38,21 @@ nlohmann::json describe(const World& world) {
 
 void printTable(const nlohmann::json& d) {
   std::cout << std::fixed << std::setprecision(2);
-  std::cout << "world       " << d["world"].get<std::string>() << "  (" << d["source"].get<std::string>() << ")\n"
+  std::cout << "world       " << d["world"].get<std::string>() << "  ("
+            << d["source"].get<std::string>() << ")\n"
             << "grid        " << d["pixels"][0] << " x " << d["pixels"][1] << " px at "
-            << std::setprecision(4) << d["resolution"].get<double>() << std::setprecision(2) << " m/px = " << d["size_m"][0].get<double>() << " x "
-            << d["size_m"][1].get<double>() << " m\n"
+            << std::setprecision(4) << d["resolution"].get<double>() << std::setprecision(2)
+            << " m/px = " << d["size_m"][0].get<double>() << " x " << d["size_m"][1].get<double>()
+            << " m\n"
             << "free area   " << d["free_area_m2"].get<double>() << " m2\n"
             << "marbles     " << d["marbles"]["count"] << " of radius "
             << d["marbles"]["radius"].get<double>() << " m\n"
             << "rooms       " << d["rooms"].size() << "\n";
   for (const auto& room : d["rooms"]) {
     std::cout << "  room " << std::setw(3) << room["label"].get<int>() << "  " << std::setw(8)
-              << room["area_m2"].get<double>() << " m2  centroid (" << room["centroid"][0].get<double>()
-              << ", " << room["centroid"][1].get<double>() << ")\n";
+              << room["area_m2"].get<double>() << " m2  centroid ("
+              << room["centroid"][0].get<double>() << ", " << room["centroid"][1].get<double>()
+              << ")\n";
   }
 }
 
@@ -68,7 +70,8 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object instead of a table");
   return marblebot::runMain("marblebot-world", app, argc, argv, [&] {
     const bool yaml = path.ends_with(".yaml") || path.ends_with(".yml");
-    const World world = yaml ? marblebot::loadWorld(path) : marblebot::loadFloorPlan(path, resolution);
+    const World world =
+        yaml ? marblebot::loadWorld(path) : marblebot::loadFloorPlan(path, resolution);
     const auto d = describe(world);
     if (json) {
       std::cout << d.dump() << '\n';

@@ -2,3 +2,5 @@ marblebot_test(common_test
   SOURCES geometry_test.cc grid_map_test.cc world_test.cc world_bad_input_test.cc
   DEPS marblebot_common)
 add_dependencies(common_test marblebot-world)
+
+marblebot_test(lcm_node_test SOURCES lcm_node_test.cc DEPS marblebot_lcm_node)

@@ -82,57 +82,64 @@ TEST_F(BadWorld, OriginOfTheWrongShape) {
 TEST_F(BadWorld, RoomsImageOfAnotherSize) {
   writeBoxImage("map.png", 40, 20);
   writeRoomsImage("rooms.png", 30, 20, 10);
-  const auto file = writeText("w.yaml",
-                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\nrooms: rooms.png\n"
-                              "robot: {start: [1, 1, 0]}\n");
+  const auto file =
+      writeText("w.yaml",
+                "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\nrooms: rooms.png\n"
+                "robot: {start: [1, 1, 0]}\n");
   expectError(loadError(file), file, "rooms", "image is 30x20, the map is 40x20");
 }
 
 TEST_F(BadWorld, NegativeMarbleCount) {
   const auto file = writeValidWorld();
-  const auto bad = writeText("neg.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                                         "robot: {start: [1, 1, 0]}\nmarbles: {count: -3}\n");
+  const auto bad = writeText("neg.yaml",
+                             "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                             "robot: {start: [1, 1, 0]}\nmarbles: {count: -3}\n");
   (void)file;
   expectError(loadError(bad), bad, "marbles.count", "must be >= 0, got -3");
 }
 
 TEST_F(BadWorld, NegativeMarbleRadius) {
   writeValidWorld();
-  const auto bad = writeText("neg.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                                         "robot: {start: [1, 1, 0]}\nmarbles: {radius: -0.5}\n");
+  const auto bad = writeText("neg.yaml",
+                             "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                             "robot: {start: [1, 1, 0]}\nmarbles: {radius: -0.5}\n");
   expectError(loadError(bad), bad, "marbles.radius", "must be > 0");
 }
 
 TEST_F(BadWorld, MoreMarblesThanFit) {
   writeValidWorld();
   // Two rooms of 1.9 x 1.8 m hold only a handful of 0.4 m marbles.
-  const auto bad = writeText("many.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                                          "robot: {start: [0.5, 1, 0]}\n"
-                                          "marbles: {count: 500, radius: 0.2}\n");
+  const auto bad = writeText("many.yaml",
+                             "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                             "robot: {start: [0.5, 1, 0]}\n"
+                             "marbles: {count: 500, radius: 0.2}\n");
   expectError(loadError(bad), bad, "marbles.count", "do not fit in the free space");
 }
 
 TEST_F(BadWorld, StartInsideAWall) {
   writeValidWorld();
-  const auto bad = writeText("start.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                                           "robot: {start: [2.05, 1, 0]}\nmarbles: {count: 0}\n");
+  const auto bad = writeText("start.yaml",
+                             "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                             "robot: {start: [2.05, 1, 0]}\nmarbles: {count: 0}\n");
   expectError(loadError(bad), bad, "robot.start", "not in free space");
 }
 
 TEST_F(BadWorld, SpawnWeightForAnAbsentRoom) {
   const auto file = writeValidWorld();
   (void)file;
-  const auto bad = writeText("w2.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                                        "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
-                                        "marbles: {count: 1, spawn_weights: {7: 1.0}}\n");
+  const auto bad = writeText("w2.yaml",
+                             "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                             "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
+                             "marbles: {count: 1, spawn_weights: {7: 1.0}}\n");
   expectError(loadError(bad), bad, "marbles.spawn_weights.7", "no room with this label");
 }
 
 TEST_F(BadWorld, NegativeSpawnWeight) {
   writeValidWorld();
-  const auto bad = writeText("w2.yaml", "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-                                        "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
-                                        "marbles: {count: 1, spawn_weights: {1: -2}}\n");
+  const auto bad = writeText("w2.yaml",
+                             "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                             "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
+                             "marbles: {count: 1, spawn_weights: {1: -2}}\n");
   expectError(loadError(bad), bad, "marbles.spawn_weights.1", "weight must be >= 0");
 }
 
@@ -141,8 +148,8 @@ TEST_F(BadWorld, ToolExitsWithCodeTwoAndOneLine) {
   writeBoxImage("map.png", 40, 20);
   const auto bad = writeText("w.yaml", "image: map.png\nresolution: fine\norigin: [0, 0, 0]\n");
   const std::string err = path("stderr.txt");
-  const std::string cmd = std::string(MARBLEBOT_BIN_DIR) + "/marblebot-world " + bad + " 2>" + err +
-                          " >/dev/null";
+  const std::string cmd =
+      std::string(MARBLEBOT_BIN_DIR) + "/marblebot-world " + bad + " 2>" + err + " >/dev/null";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);

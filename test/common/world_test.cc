@@ -32,8 +32,8 @@ TEST_F(WorldLoading, AnswersRoomAndFreeSpaceQueries) {
   EXPECT_EQ(world.roomAt({2.05, 1.0}), 0);  // the dividing wall
   EXPECT_TRUE(world.isFree({0.5, 1.0}));
   EXPECT_FALSE(world.isFree({2.05, 1.0}));
-  EXPECT_FALSE(world.isFree({0.05, 1.0}));   // the outer wall
-  EXPECT_FALSE(world.isFree({-1.0, 1.0}));   // outside the image
+  EXPECT_FALSE(world.isFree({0.05, 1.0}));  // the outer wall
+  EXPECT_FALSE(world.isFree({-1.0, 1.0}));  // outside the image
   const auto rooms = world.roomSummary();
   ASSERT_EQ(rooms.size(), 2u);
   // Room 1: columns 1..19, rows 1..18 -> 19 x 18 cells of 0.01 m².
@@ -46,9 +46,10 @@ TEST_F(WorldLoading, NegateInvertsTheImage) {
   writeBoxImage("map.png", 40, 20);
   cv::Mat inverted = 255 - cv::imread(path("map.png"), cv::IMREAD_GRAYSCALE);
   cv::imwrite(path("inv.png"), inverted);
-  const World world = loadWorld(writeText(
-      "inv.yaml", "image: inv.png\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"
-                  "robot: {start: [1.0, 1.0, 0]}\nmarbles: {count: 0}\n"));
+  const World world =
+      loadWorld(writeText("inv.yaml",
+                          "image: inv.png\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"
+                          "robot: {start: [1.0, 1.0, 0]}\nmarbles: {count: 0}\n"));
   EXPECT_TRUE(world.isFree({1.0, 1.0}));
   EXPECT_FALSE(world.isFree({0.05, 1.0}));
 }

@@ -26,7 +26,8 @@ laser_scan_t makeScan(int64_t tick) {
   scan.mount_x = 0.2f;
   scan.mount_height = 0.4f;
   scan.nranges = 200;
-  for (int i = 0; i < 200; ++i) scan.ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
+  for (int i = 0; i < 200; ++i)
+    scan.ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
   return scan;
 }
 
@@ -49,9 +50,8 @@ int publish(marblebot::LcmNode& node, int max_messages) {
 
 int subscribe(marblebot::LcmNode& node, int count) {
   int good = 0, bad = 0;
-  node.subscribe<laser_scan_t>("PROBE_SCAN", [&](const laser_scan_t& scan) {
-    (matches(scan) ? good : bad)++;
-  });
+  node.subscribe<laser_scan_t>("PROBE_SCAN",
+                               [&](const laser_scan_t& scan) { (matches(scan) ? good : bad)++; });
   while (good < count && node.spinOnce(100)) {
   }
   marblebot::heartbeat_t ack;
@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
   CLI::App app{"LCM publisher/subscriber probe for the multi-process tests."};
   std::string role, url;
   int count = 20;
-  app.add_option("role", role, "publish or subscribe")->required()->check(CLI::IsMember({"publish", "subscribe"}));
+  app.add_option("role", role, "publish or subscribe")
+      ->required()
+      ->check(CLI::IsMember({"publish", "subscribe"}));
   app.add_option("--count", count, "messages the subscriber needs");
   marblebot::addLcmUrlOption(app, url);
   return marblebot::runMain("lcm_probe", app, argc, argv, [&] {
