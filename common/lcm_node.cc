@@ -1,7 +1,9 @@
 #include "common/lcm_node.h"
 
 #include <atomic>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <marblebot/heartbeat_t.hpp>
 
 #include "common/log.h"
@@ -92,7 +94,11 @@ bool LcmNode::spinOnce(int timeout_ms) {
   const auto until_beat = std::chrono::duration_cast<std::chrono::milliseconds>(
       next_heartbeat_ - std::chrono::steady_clock::now());
   const int wait = std::max(0, std::min<int>(timeout_ms, static_cast<int>(until_beat.count())));
-  if (lcm_->handleTimeout(wait) < 0) throw std::runtime_error("LCM handle failed");
+  if (lcm_->handleTimeout(wait) < 0) {
+    // A signal interrupting the wait is how a stop arrives; anything else is a failure.
+    if (errno == EINTR || stopRequested()) return !stopRequested();
+    throw std::runtime_error(std::string("LCM handle failed: ") + std::strerror(errno));
+  }
   heartbeatIfDue();
   return !stopRequested();
 }

@@ -16,7 +16,7 @@ namespace {
 using marblebot::laser_scan_t;
 
 laser_scan_t makeScan(int64_t tick) {
-  laser_scan_t scan;
+  laser_scan_t scan{};
   scan.utime = tick * 100000;
   scan.tick = tick;
   scan.angle_min = -2.26889f;
@@ -54,7 +54,7 @@ int subscribe(marblebot::LcmNode& node, int count) {
                                [&](const laser_scan_t& scan) { (matches(scan) ? good : bad)++; });
   while (good < count && node.spinOnce(100)) {
   }
-  marblebot::heartbeat_t ack;
+  marblebot::heartbeat_t ack{};
   ack.node = "lcm_probe";
   ack.messages_in = good;
   // The publisher may miss one ACK in flight; a few copies cost nothing.
