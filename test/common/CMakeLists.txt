@@ -3,3 +3,5 @@ marblebot_test(common_test
           world_layout_test.cc project_worlds_test.cc
   DEPS marblebot_common)
 add_dependencies(common_test marblebot-world marblebot-draw-world)
+
+marblebot_test(lcm_node_test SOURCES lcm_node_test.cc DEPS marblebot_lcm_node)
