@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "sim/ray_casting.h"
 
@@ -171,36 +172,59 @@ void rowSpan(const Eigen::Vector3d& p, double c, double b, const CameraConfig& c
 
 std::uint8_t toByte(double x) { return static_cast<std::uint8_t>(x + 0.5); }  // x in [0, 255]
 
+// A marble that may be in view: its centre in camera coordinates (X forward, Y left,
+// Z up) and the exact bounding box of its image.
+struct MarbleView {
+  const SceneMarble* marble;
+  Eigen::Vector3d p;
+  double c;  // |p|² − r²
+  int u_lo, u_hi, v_lo, v_hi;
+};
+
+// Culls a marble by its projection: behind the camera, beyond clip_far, outside the image,
+// or behind the walls of every column it spans (when it is too low to show over them).
+std::optional<MarbleView> placeMarble(const SceneMarble& marble, const CameraFrame& cam,
+                                      const CameraConfig& config, double wall_height,
+                                      const std::vector<Column>& columns) {
+  const Vec2 rel = marble.position - cam.position;
+  const double r = marble.radius;
+  MarbleView view{&marble, Eigen::Vector3d(rel.dot(cam.forward), rel.dot(cam.left), r - cam.height),
+                  0.0,     0,
+                  0,       0,
+                  0};
+  const Eigen::Vector3d& p = view.p;
+  if (p.x() + r <= 0.0 || p.x() - r > config.clip_far) return std::nullopt;
+  if (!coverInterval(p.x(), p.y(), r, config.fx(), config.cx(), config.width, &view.u_lo,
+                     &view.u_hi) ||
+      !coverInterval(p.x(), p.z(), r, config.fy(), config.cy(), config.height, &view.v_lo,
+                     &view.v_hi)) {
+    return std::nullopt;
+  }
+  view.c = p.squaredNorm() - r * r;
+  if (view.c <= 0.0) return std::nullopt;  // camera inside the marble: nothing sensible
+  if (2.0 * r <= wall_height) {
+    double farthest_wall = 0.0;
+    for (int u = view.u_lo; u <= view.u_hi; ++u) {
+      farthest_wall = std::max(farthest_wall, columns[u].depth);
+    }
+    if (p.x() - r >= farthest_wall) return std::nullopt;
+  }
+  return view;
+}
+
 // Exact ray–sphere intersection for every pixel of the marble's projected outline; a
 // pixel takes the marble when the sphere is nearer than the background (walls, floor)
 // and than any marble already drawn there (`depth` holds the marbles drawn so far).
-void drawMarble(const SceneMarble& marble, const CameraFrame& cam, const CameraConfig& config,
-                double wall_height, const std::vector<Column>& columns,
-                const std::vector<double>& column_a, const Eigen::Vector3d& light, RgbImage* image,
-                std::vector<float>* depth, std::vector<int>* ids) {
-  const Vec2 rel = marble.position - cam.position;
-  const double r = marble.radius;
-  // Sphere centre in camera coordinates: X forward, Y left, Z up.
-  const Eigen::Vector3d p(rel.dot(cam.forward), rel.dot(cam.left), r - cam.height);
-  if (p.x() + r <= 0.0 || p.x() - r > config.clip_far) return;
-  int u_lo, u_hi, v_lo, v_hi;
-  if (!coverInterval(p.x(), p.y(), r, config.fx(), config.cx(), config.width, &u_lo, &u_hi) ||
-      !coverInterval(p.x(), p.z(), r, config.fy(), config.cy(), config.height, &v_lo, &v_hi)) {
-    return;
-  }
-  const double c = p.squaredNorm() - r * r;
-  if (c <= 0.0) return;  // camera inside the marble: nothing sensible to draw
-  // Behind the walls of every column it spans (and not tall enough to show over them).
-  if (2.0 * r <= wall_height) {
-    double farthest_wall = 0.0;
-    for (int u = u_lo; u <= u_hi; ++u) farthest_wall = std::max(farthest_wall, columns[u].depth);
-    if (p.x() - r >= farthest_wall) return;
-  }
+void drawMarble(const MarbleView& view, const CameraFrame& cam, const CameraConfig& config,
+                const std::vector<Column>& columns, const std::vector<double>& column_a,
+                const Eigen::Vector3d& light, RgbImage* image, float* depth, int* ids) {
+  const Eigen::Vector3d& p = view.p;
+  const double r = view.marble->radius, c = view.c;
   const double fy = config.fy();
-  for (int v = v_lo; v <= v_hi; ++v) {
+  for (int v = view.v_lo; v <= view.v_hi; ++v) {
     const double b = -(v - config.cy()) / fy;
     const double floor_depth = floorDepth(v, config, cam.height);
-    int lo = u_lo, hi = u_hi;
+    int lo = view.u_lo, hi = view.u_hi;
     rowSpan(p, c, b, config, &lo, &hi);
     for (int u = lo; u <= hi; ++u) {
       const double a = column_a[u];
@@ -213,9 +237,9 @@ void drawMarble(const SceneMarble& marble, const CameraFrame& cam, const CameraC
       const Column& col = columns[u];
       const double background = v < col.top ? kInf : v <= col.bottom ? col.depth : floor_depth;
       const std::size_t pixel = static_cast<std::size_t>(v) * config.width + u;
-      if (s >= background || s >= (*depth)[pixel]) continue;
-      (*depth)[pixel] = static_cast<float>(s);
-      if (ids != nullptr) (*ids)[pixel] = marble.id;
+      if (s >= background || s >= depth[pixel]) continue;
+      depth[pixel] = static_cast<float>(s);
+      if (ids != nullptr) ids[pixel] = view.marble->id;
       const Eigen::Vector3d normal = (s * ray - p) / r;
       const double shade = kAmbient + (1.0 - kAmbient) * std::max(0.0, normal.dot(light));
       std::uint8_t* out = &image->rgb[3 * pixel];
@@ -249,23 +273,43 @@ void renderCamera(const Scene& scene, const Pose2D& robot, const CameraConfig& c
     columns[u] = castColumn(scene, cam, column_a[u], config);
   }
 
-  std::vector<float> local_depth;
-  std::vector<float>* depth = &local_depth;
   if (truth != nullptr) {
     truth->depth.resize(pixels);
     truth->marble_id.assign(pixels, -1);
-    depth = &truth->depth;
   }
-  drawBackground(columns, config, cam.height, image, truth ? depth : nullptr);
-  if (scene.marbles.empty()) return;
-  if (truth == nullptr) local_depth.assign(pixels, kInfF);
+  drawBackground(columns, config, cam.height, image, truth ? &truth->depth : nullptr);
+
+  std::vector<MarbleView> views;
+  for (const SceneMarble& marble : scene.marbles) {
+    if (auto view = placeMarble(marble, cam, config, scene.wall_height, columns)) {
+      views.push_back(*view);
+    }
+  }
+  if (views.empty()) return;
+  // The marbles' depth buffer. With truth it is truth->depth (already holding the
+  // background); else a per-thread scratch buffer, reset only inside the marbles' boxes
+  // (a fresh full-frame buffer per frame costs more than drawing a distant marble).
+  float* depth;
+  if (truth != nullptr) {
+    depth = truth->depth.data();
+  } else {
+    thread_local std::vector<float> scratch;
+    if (scratch.size() < pixels) scratch.resize(pixels);
+    depth = scratch.data();
+    for (const MarbleView& view : views) {
+      for (int v = view.v_lo; v <= view.v_hi; ++v) {
+        float* row = depth + static_cast<std::size_t>(v) * width;
+        std::fill(row + view.u_lo, row + view.u_hi + 1, kInfF);
+      }
+    }
+  }
 
   const Eigen::Vector3d world_light = lightDirection();
   const Eigen::Vector3d light(world_light.head<2>().dot(cam.forward),
                               world_light.head<2>().dot(cam.left), world_light.z());
-  for (const SceneMarble& marble : scene.marbles) {
-    drawMarble(marble, cam, config, scene.wall_height, columns, column_a, light, image, depth,
-               truth ? &truth->marble_id : nullptr);
+  for (const MarbleView& view : views) {
+    drawMarble(view, cam, config, columns, column_a, light, image, depth,
+               truth ? truth->marble_id.data() : nullptr);
   }
 }
 

@@ -8,7 +8,7 @@ marblebot_executable(marblebot-bench-sim-sensors
   SOURCES sensors_bench.cc
   DEPS marblebot_sim_sensors benchmark::benchmark)
 target_compile_definitions(marblebot-bench-sim-sensors PRIVATE
-  MARBLEBOT_SHARED_DIR="${MARBLEBOT_SHARED_DIR}")
+  MARBLEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MARBLEBOT_SHARED_DIR="${MARBLEBOT_SHARED_DIR}")
 
 # The pictures in docs/sim-sensors.md (offline, OpenCV).
 marblebot_executable(marblebot-sim-sensors-pictures

@@ -1,7 +1,8 @@
 // marblebot-bench-sim-sensors: time per lidar scan and per camera frame.
 // Worlds: a synthetic 850 × 560-cell building (10 cm cells, 48 rooms, pillars) with 20
 // marbles; an open 30 m square (the lidar's worst case: every beam runs its full 10 m);
-// and the reference bigworld floor plan when ../shared/reference-worlds is present.
+// the project's worlds/bigworld.yaml; and the original course's bigworld floor plan
+// when ../shared/reference-worlds is present.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -94,16 +95,26 @@ const Fixture& openSquare() {
   return f;
 }
 
+// A world file (nullptr when absent) with 20 marbles and random free poses.
+std::unique_ptr<Fixture> worldFixture(const std::string& path) {
+  if (!std::filesystem::exists(path)) return nullptr;
+  const World world = loadWorld(path);
+  auto x = std::make_unique<Fixture>(Fixture{world.grid, {}, {}});
+  x->scene = Scene{&x->grid, world.wall_height, randomMarbles(x->grid, 20, 0.5, 2)};
+  x->poses = freePoses(x->grid, 256, 3);
+  return x;
+}
+
+// The project's bigworld (850 × 560 cells of 10 cm, 14 rooms).
 const Fixture* bigworld() {
-  static const std::unique_ptr<Fixture> f = []() -> std::unique_ptr<Fixture> {
-    const std::string path =
-        std::string(MARBLEBOT_SHARED_DIR) + "/reference-worlds/bigworld_floor_plan.png";
-    if (!std::filesystem::exists(path)) return nullptr;
-    auto x = std::make_unique<Fixture>(Fixture{loadWorld(path).grid, {}, {}});
-    x->scene = Scene{&x->grid, 2.0, randomMarbles(x->grid, 20, 0.5, 2)};
-    x->poses = freePoses(x->grid, 256, 3);
-    return x;
-  }();
+  static const auto f = worldFixture(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/bigworld.yaml");
+  return f.get();
+}
+
+// The reference floor plan of the original course (120 × 80 cells of 0.7056 m).
+const Fixture* referenceBigworld() {
+  static const auto f =
+      worldFixture(std::string(MARBLEBOT_SHARED_DIR) + "/reference-worlds/bigworld_floor_plan.png");
   return f.get();
 }
 
@@ -144,12 +155,20 @@ void BM_FrameBuildingFacingMarble(benchmark::State& s) {
 void BM_FrameBuildingWithTruth(benchmark::State& s) { runFrame(s, building(), true); }
 void BM_FrameOpenSquare(benchmark::State& s) { runFrame(s, openSquare(), false); }
 void BM_ScanBigworld(benchmark::State& s) {
-  if (bigworld() == nullptr) return s.SkipWithError("reference bigworld not found");
+  if (bigworld() == nullptr) return s.SkipWithError("worlds/bigworld.yaml not found");
   runScan(s, *bigworld(), true);
 }
 void BM_FrameBigworld(benchmark::State& s) {
-  if (bigworld() == nullptr) return s.SkipWithError("reference bigworld not found");
+  if (bigworld() == nullptr) return s.SkipWithError("worlds/bigworld.yaml not found");
   runFrame(s, *bigworld(), false);
+}
+void BM_ScanReferenceBigworld(benchmark::State& s) {
+  if (referenceBigworld() == nullptr) return s.SkipWithError("reference bigworld not found");
+  runScan(s, *referenceBigworld(), true);
+}
+void BM_FrameReferenceBigworld(benchmark::State& s) {
+  if (referenceBigworld() == nullptr) return s.SkipWithError("reference bigworld not found");
+  runFrame(s, *referenceBigworld(), false);
 }
 
 BENCHMARK(BM_ScanBuilding)->Unit(benchmark::kMicrosecond);
@@ -157,11 +176,13 @@ BENCHMARK(BM_ScanBuildingNoNoise)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScanBuildingFacingMarble)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScanOpenSquareNoHits)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScanBigworld)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScanReferenceBigworld)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FrameBuilding)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FrameBuildingFacingMarble)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FrameBuildingWithTruth)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FrameOpenSquare)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FrameBigworld)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrameReferenceBigworld)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace marblebot::sim

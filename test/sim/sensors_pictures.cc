@@ -96,7 +96,12 @@ cv::Mat drawScan(const Scene& scene, const Pose2D& robot, const LidarConfig& con
                                  at(c - 0.2225 * f - 0.1385 * l), at(c - 0.2225 * f + 0.1385 * l)};
   cv::polylines(pic, body, true, cv::Scalar(0, 140, 0), 2, cv::LINE_AA);
   cv::arrowedLine(pic, at(c), at(c + 0.6 * f), cv::Scalar(0, 140, 0), 2, cv::LINE_AA);
-  return pic;
+  // Only the part the lidar can reach (plus a metre), so big worlds stay readable.
+  const int reach = static_cast<int>((config.range_max + 1.0) * s);
+  const cv::Point centre = at(sensor.position());
+  const cv::Rect window = cv::Rect(centre.x - reach, centre.y - reach, 2 * reach, 2 * reach) &
+                          cv::Rect(0, 0, pic.cols, pic.rows);
+  return pic(window).clone();
 }
 
 }  // namespace
@@ -105,12 +110,11 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Render one camera frame and one lidar scan (PNG) of the built-in sensor scene or of a "
       "world file, with the default sensor parameters."};
-  std::string out_dir = ".", world_path;
+  std::string out_dir = ".", world_path, name = "sim-sensors";
   std::vector<double> pose_values;
   unsigned seed = 1;
-  app.add_option("--out-dir", out_dir,
-                 "folder for sim-sensors-camera.png, "
-                 "sim-sensors-lidar.png")
+  app.add_option("--out-dir", out_dir, "folder for the pictures")->capture_default_str();
+  app.add_option("--name", name, "pictures are NAME-camera.png and NAME-lidar.png")
       ->capture_default_str();
   app.add_option("--world", world_path,
                  "world YAML or floor-plan PNG instead of the built-in scene (marbles are "
@@ -140,7 +144,7 @@ int main(int argc, char** argv) {
     const CameraConfig camera;
     RgbImage image;
     renderCamera(scene, robot, camera, &image);
-    const std::string camera_png = out_dir + "/sim-sensors-camera.png";
+    const std::string camera_png = out_dir + "/" + name + "-camera.png";
     if (!cv::imwrite(camera_png, toBgr(image)))
       throw std::runtime_error("cannot write " + camera_png);
 
@@ -148,8 +152,8 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(seed);
     std::vector<float> ranges;
     castScan(scene, robot, lidar, &rng, &ranges);
-    const std::string lidar_png = out_dir + "/sim-sensors-lidar.png";
-    if (!cv::imwrite(lidar_png, drawScan(scene, robot, lidar, ranges, 50.0))) {
+    const std::string lidar_png = out_dir + "/" + name + "-lidar.png";
+    if (!cv::imwrite(lidar_png, drawScan(scene, robot, lidar, ranges, 40.0))) {
       throw std::runtime_error("cannot write " + lidar_png);
     }
     int returns = 0;
