@@ -27,8 +27,15 @@ void castMarble(const Vec2& circle, double section_radius, const Vec2& origin,
   }
   const double bearing = wrapAngle(std::atan2(offset.y(), offset.x()) - sensor_heading);
   const double half_width = std::asin(section_radius / distance);
-  const double increment = config.angleIncrement();
   const int last = config.beams - 1;
+  if (last == 0) {  // a single beam, at angle_min
+    const double angle = sensor_heading + config.angle_min;
+    const double d =
+        rayCircleDistance(origin, Vec2(std::cos(angle), std::sin(angle)), circle, section_radius);
+    (*nearest)[0] = std::min((*nearest)[0], d);
+    return;
+  }
+  const double increment = config.angleIncrement();
   // The angular interval may straddle ±π; try it at its place and shifted by one turn.
   for (const double shift : {-2.0 * std::numbers::pi, 0.0, 2.0 * std::numbers::pi}) {
     const double lo = bearing - half_width + shift;

@@ -234,6 +234,25 @@ TEST(CameraTest, WallTopRowMatchesProjection) {
   }
 }
 
+TEST(CameraTest, WallGreysTellTheFacesApartAndFadeWithDistance) {
+  const CameraConfig config;
+  const Pose2D east = cameraAtOrigin(config);
+  const Pose2D north{0.0, -config.mount_x, std::numbers::pi / 2};
+  auto centreGrey = [&](const GridMap& grid, const Pose2D& robot) {
+    RgbImage image;
+    renderCamera(Scene{&grid, 2.0, {}}, robot, config, &image);
+    return image.rgb[3 * (static_cast<std::size_t>(config.cy()) * config.width + 160)];
+  };
+  const GridMap x_wall_5 = openWorld([](double x, double) { return x > 5.0; });
+  const GridMap x_wall_10 = openWorld([](double x, double) { return x > 10.0; });
+  const GridMap y_wall_5 = openWorld([](double, double y) { return y > 5.0; });
+  const int x5 = centreGrey(x_wall_5, east), x10 = centreGrey(x_wall_10, east);
+  const int y5 = centreGrey(y_wall_5, north);
+  EXPECT_EQ(x5, 136);  // 170 / (1 + 5/20)
+  EXPECT_EQ(y5, 104);  // 130 / (1 + 5/20)
+  EXPECT_LT(x10, x5);
+}
+
 TEST(CameraTest, WallTallerThanTheViewFillsTheColumn) {
   const CameraConfig config;
   // Half a metre away the 2 m wall covers the whole column.

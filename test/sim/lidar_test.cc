@@ -58,13 +58,14 @@ double entryDistance(const Box& box, const Vec2& o, const Vec2& d) {
   return near <= far ? near : kInf;
 }
 
-double analyticBoxRange(const Vec2& o, const Vec2& d) {
-  return std::min(exitDistance(kInner, o, d), entryDistance(kBlock, o, d));
+double analyticBoxRange(const Vec2& o, const Vec2& d, const Box& inner = kInner,
+                        const Box& block = kBlock) {
+  return std::min(exitDistance(inner, o, d), entryDistance(block, o, d));
 }
 
-bool inFreeSpace(const Vec2& p, double margin) {
-  const Box inner{kInner.x0 + margin, kInner.y0 + margin, kInner.x1 - margin, kInner.y1 - margin};
-  const Box block{kBlock.x0 - margin, kBlock.y0 - margin, kBlock.x1 + margin, kBlock.y1 + margin};
+bool inFreeSpace(const Vec2& p, double margin, const Box& in = kInner, const Box& bl = kBlock) {
+  const Box inner{in.x0 + margin, in.y0 + margin, in.x1 - margin, in.y1 - margin};
+  const Box block{bl.x0 - margin, bl.y0 - margin, bl.x1 + margin, bl.y1 + margin};
   return inner.contains(p.x(), p.y()) && !block.contains(p.x(), p.y());
 }
 
@@ -99,6 +100,40 @@ TEST(LidarTest, BoxWorldRangesMatchAnalyticForManyPoses) {
     }
   }
   EXPECT_EQ(beams_checked, 300 * 200);
+}
+
+TEST(LidarTest, CoarseCellsAndAnOddOriginMatchAnalytic) {
+  // 0.1008 m cells, the grid's corner at an arbitrary point; walls one cell thick round
+  // the image and a block of cells (35..41) × (25..33), counted from the south-west.
+  const double res = 0.1008;
+  const Vec2 o(-3.3771, -2.0413);
+  const int w = 60, h = 45;
+  const Box inner{o.x() + res, o.y() + res, o.x() + (w - 1) * res, o.y() + (h - 1) * res};
+  const Box block{o.x() + 35 * res, o.y() + 25 * res, o.x() + 42 * res, o.y() + 34 * res};
+  const GridMap grid = makeGrid(w, h, res, o, [&](double x, double y) {
+    return !inner.contains(x, y) || block.contains(x, y);
+  });
+  const Scene scene{&grid, 2.0, {}};
+  const LidarConfig config = exactLidar();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ux(inner.x0, inner.x1), uy(inner.y0, inner.y1),
+      ut(-kPi, kPi);
+  std::vector<float> ranges;
+  for (int poses = 0; poses < 200;) {
+    const Pose2D robot{ux(rng), uy(rng), ut(rng)};
+    const Pose2D sensor = compose(robot, Pose2D{config.mount_x, 0.0, 0.0});
+    if (!inFreeSpace(sensor.position(), 0.05, inner, block)) continue;
+    ++poses;
+    castScan(scene, robot, config, nullptr, &ranges);
+    for (int i = 0; i < config.beams; ++i) {
+      const double angle = sensor.theta + config.angle_min + i * config.angleIncrement();
+      const Vec2 d(std::cos(angle), std::sin(angle));
+      const double expected =
+          std::max(analyticBoxRange(sensor.position(), d, inner, block), config.range_min);
+      ASSERT_NEAR(ranges[i], expected, 1e-3)
+          << "pose " << robot.x << "," << robot.y << "," << robot.theta << " beam " << i;
+    }
+  }
 }
 
 TEST(LidarTest, GrazingRaysMatchAnalytic) {
