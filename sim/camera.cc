@@ -265,6 +265,17 @@ void renderCamera(const Scene& scene, const Pose2D& robot, const CameraConfig& c
   image->rgb.resize(3 * pixels);
   if (pixels == 0) return;
 
+  if (truth != nullptr) {
+    truth->depth.assign(pixels, kInfF);
+    truth->marble_id.assign(pixels, -1);
+  }
+  // A non-finite pose (a physics blow-up) sees a blank frame rather than undefined cells.
+  if (!std::isfinite(robot.x) || !std::isfinite(robot.y) || !std::isfinite(robot.theta)) {
+    for (std::size_t i = 0; i < pixels; ++i) {
+      std::copy(kCeiling.begin(), kCeiling.end(), image->rgb.begin() + 3 * i);
+    }
+    return;
+  }
   const CameraFrame cam = cameraFrame(robot, config);
   std::vector<double> column_a(width);
   std::vector<Column> columns(width);
@@ -273,10 +284,6 @@ void renderCamera(const Scene& scene, const Pose2D& robot, const CameraConfig& c
     columns[u] = castColumn(scene, cam, column_a[u], config);
   }
 
-  if (truth != nullptr) {
-    truth->depth.resize(pixels);
-    truth->marble_id.assign(pixels, -1);
-  }
   drawBackground(columns, config, cam.height, image, truth ? &truth->depth : nullptr);
 
   std::vector<MarbleView> views;

@@ -66,6 +66,8 @@ void castScan(const Scene& scene, const Pose2D& robot, const LidarConfig& config
   const int beams = std::max(config.beams, 0);
   ranges->assign(beams, std::numeric_limits<float>::infinity());
   if (beams == 0) return;
+  // A non-finite pose (a physics blow-up) sees nothing rather than undefined cells.
+  if (!std::isfinite(robot.x) || !std::isfinite(robot.y) || !std::isfinite(robot.theta)) return;
   const Pose2D sensor = sensorPose(robot, config);
   const Vec2 origin = sensor.position();
 

@@ -253,6 +253,19 @@ TEST(CameraTest, WallGreysTellTheFacesApartAndFadeWithDistance) {
   EXPECT_LT(x10, x5);
 }
 
+TEST(CameraTest, NonFinitePoseGivesABlankFrame) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  RgbImage image;
+  CameraTruth truth;
+  renderCamera(Scene{&grid, 2.0, {{1, Vec2(4, 0), 0.5}}}, Pose2D{std::nan(""), 0, 0}, config,
+               &image, &truth);
+  ASSERT_EQ(image.rgb.size(), 320u * 240u * 3u);
+  EXPECT_EQ(blueBlob(image).count, 0);
+  for (std::size_t i = 1; i < 320u * 240u; ++i) ASSERT_EQ(image.rgb[3 * i], image.rgb[0]);
+  for (int id : truth.marble_id) ASSERT_EQ(id, -1);
+}
+
 TEST(CameraTest, WallTallerThanTheViewFillsTheColumn) {
   const CameraConfig config;
   // Half a metre away the 2 m wall covers the whole column.

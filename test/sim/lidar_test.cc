@@ -278,6 +278,18 @@ TEST(LidarTest, NoiseHasTheConfiguredSigmaAndIsReproducible) {
   EXPECT_EQ(again, exact);
 }
 
+TEST(LidarTest, NonFinitePoseSeesNothing) {
+  const GridMap grid = boxWorld();
+  const Scene scene{&grid, 2.0, {{0, Vec2(0.2, -0.5), 0.5}}};
+  std::vector<float> ranges;
+  std::mt19937_64 rng(1);
+  for (const Pose2D& bad : {Pose2D{std::nan(""), 0, 0}, Pose2D{0, kInf, 0}, Pose2D{0, 0, -kInf}}) {
+    castScan(scene, bad, LidarConfig{}, &rng, &ranges);
+    ASSERT_EQ(ranges.size(), 200u);
+    for (float r : ranges) EXPECT_TRUE(std::isinf(r));
+  }
+}
+
 TEST(LidarTest, OutsideTheImageIsWall) {
   // A free grid with no wall cells at all: the image border stops every beam.
   const GridMap grid = makeGrid(40, 20, 0.1, Vec2(0, 0), [](double, double) { return false; });
