@@ -1,0 +1,31 @@
+// Where the marbles start: drawn by a seeded RNG from free space only, weighted by the
+// world's per-room spawn weights (uniform over the free area when the world has none).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/world.h"
+#include "sim/scene.h"
+
+namespace marblebot::sim {
+
+struct SpawnRules {
+  int count = 20;
+  double radius = 0.5;         // m
+  double start_keepout = 0.6;  // m between the robot start and a marble's surface
+  double margin = 1e-3;        // m of air between a marble and a wall or another marble
+};
+
+// Distance from `p` to the nearest non-free cell (a wall, unknown, or outside the map),
+// exact for the cell squares, searched up to `max_distance` (returns max_distance if none
+// is nearer).
+double distanceToObstacle(const GridMap& grid, const Vec2& p, double max_distance);
+
+// `count` marbles with ids 0..count-1, none in or touching a wall, none overlapping
+// another, none within start_keepout of the robot start. Same world, rules and seed =>
+// the same marbles. Throws std::runtime_error if the free space cannot hold them.
+std::vector<SceneMarble> spawnMarbles(const World& world, const SpawnRules& rules,
+                                      std::uint64_t seed);
+
+}  // namespace marblebot::sim

@@ -1,0 +1,108 @@
+#include "sim/marble_spawn.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "test/common/world_fixture.h"
+
+namespace marblebot::sim {
+namespace {
+
+using marblebot::testing::TempWorldDir;
+
+// Checked independently of the spawner: the disc of each marble (its rim at 72 angles,
+// a ring at half the radius, and the centre) lies on free cells, with a hair of margin.
+void expectValid(const World& world, const std::vector<SceneMarble>& marbles, double keepout) {
+  ASSERT_EQ(static_cast<int>(marbles.size()), world.marbles.count);
+  for (std::size_t i = 0; i < marbles.size(); ++i) {
+    const auto& m = marbles[i];
+    EXPECT_EQ(m.id, static_cast<int>(i));
+    EXPECT_DOUBLE_EQ(m.radius, world.marbles.radius);
+    ASSERT_TRUE(world.grid.isFree(m.position));
+    for (int k = 0; k < 72; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / 72.0;
+      for (double f : {0.5, 1.0 + 1e-6}) {
+        const Vec2 p = m.position + f * m.radius * Vec2{std::cos(a), std::sin(a)};
+        ASSERT_TRUE(world.grid.isFree(p))
+            << "marble " << m.id << " touches a wall at " << p.x() << "," << p.y();
+      }
+    }
+    EXPECT_GT((m.position - world.robot_start.position()).norm(), m.radius + keepout);
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GT((m.position - marbles[j].position).norm(), 2.0 * m.radius);
+    }
+  }
+}
+
+class MarbleSpawnTest : public TempWorldDir {};
+
+TEST_F(MarbleSpawnTest, ThousandSeedsNeverInOrTouchingAWall) {
+  const World world = loadWorld(writeValidWorld());  // 2 marbles r = 0.2, weights 1 : 3
+  SpawnRules rules;
+  rules.count = 6;
+  rules.radius = world.marbles.radius;
+  World six = world;
+  six.marbles.count = rules.count;
+  int right_room = 0;
+  for (std::uint64_t seed = 0; seed < 1000; ++seed) {
+    const auto marbles = spawnMarbles(six, rules, seed);
+    expectValid(six, marbles, rules.start_keepout);
+    for (const auto& m : marbles) right_room += world.roomAt(m.position) == 2;
+    if (HasFatalFailure()) return;
+  }
+  // Weights 1 : 3 between two rooms of equal area: about 75 % in room 2.
+  const double share = right_room / 6000.0;
+  EXPECT_NEAR(share, 0.75, 0.03);
+}
+
+TEST_F(MarbleSpawnTest, SameSeedSameMarblesOtherSeedOthers) {
+  const World world = loadWorld(writeValidWorld());
+  SpawnRules rules;
+  rules.count = 2;
+  rules.radius = 0.2;
+  const auto a = spawnMarbles(world, rules, 42), b = spawnMarbles(world, rules, 42);
+  const auto c = spawnMarbles(world, rules, 43);
+  ASSERT_EQ(a.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].position.x(), b[i].position.x());
+    EXPECT_EQ(a[i].position.y(), b[i].position.y());
+  }
+  EXPECT_NE(a[0].position.x(), c[0].position.x());
+}
+
+TEST_F(MarbleSpawnTest, ThousandSeedsOnTheReferenceBigworld) {
+  const std::string path =
+      std::string(MARBLEBOT_SHARED_DIR) + "/reference-worlds/bigworld_floor_plan.png";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no reference worlds at " << path;
+  const World world = loadWorld(path);
+  SpawnRules rules;
+  rules.count = world.marbles.count;
+  rules.radius = world.marbles.radius;
+  for (std::uint64_t seed = 0; seed < 1000; ++seed) {
+    expectValid(world, spawnMarbles(world, rules, seed), rules.start_keepout);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST_F(MarbleSpawnTest, TooManyMarblesIsAnError) {
+  World world = loadWorld(writeValidWorld());
+  SpawnRules rules;
+  rules.count = 500;
+  rules.radius = 0.2;
+  EXPECT_THROW(spawnMarbles(world, rules, 1), std::runtime_error);
+}
+
+TEST(DistanceToObstacleTest, ExactToTheCellEdge) {
+  std::vector<Cell> cells(5 * 5, Cell::kFree);
+  cells[2 * 5 + 4] = Cell::kOccupied;  // col 4, row 2: x in [4, 5], y in [2, 3]
+  const GridMap grid(5, 5, 1.0, Vec2::Zero(), cells);
+  EXPECT_NEAR(distanceToObstacle(grid, {2.5, 2.5}, 3.0), 1.5, 1e-12);
+  // Outside the map is wall: the west edge x = 0 is 1.0 away.
+  EXPECT_NEAR(distanceToObstacle(grid, {1.0, 2.5}, 3.0), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace marblebot::sim
