@@ -5,6 +5,7 @@ set(MARBLEBOT_SIM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/wall_boxes.cc
   ${CMAKE_CURRENT_LIST_DIR}/marble_spawn.cc
   ${CMAKE_CURRENT_LIST_DIR}/drive.cc
+  ${CMAKE_CURRENT_LIST_DIR}/drive_script.cc
   ${CMAKE_CURRENT_LIST_DIR}/odometry.cc
   ${CMAKE_CURRENT_LIST_DIR}/physics.cc
   ${CMAKE_CURRENT_LIST_DIR}/simulator.cc)
@@ -23,4 +24,6 @@ if(TARGET marblebot_sim_sensors)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/sim_node.cc ${CMAKE_CURRENT_LIST_DIR}/bench.cc
             ${CMAKE_CURRENT_LIST_DIR}/messages.cc
     DEPS marblebot_sim marblebot_lcm_node nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_compile_definitions(marblebot-sim PRIVATE MARBLEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                   MARBLEBOT_SHARED_DIR="${MARBLEBOT_SHARED_DIR}")
 endif()
