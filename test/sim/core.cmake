@@ -1,4 +1,19 @@
 # Unit tests of the simulator core (in-process, no LCM): physics, drive, marbles, config.
 marblebot_test(sim_core_test
-  SOURCES drive_test.cc wall_boxes_test.cc marble_spawn_test.cc physics_test.cc config_test.cc
+  SOURCES drive_test.cc drive_script_test.cc wall_boxes_test.cc marble_spawn_test.cc
+          physics_test.cc config_test.cc
   DEPS marblebot_sim)
+
+# Bad input files: one line naming the file and field, exit code 2 (before any LCM).
+if(TARGET marblebot-sim)
+  set(sim_bad_config ${CMAKE_CURRENT_BINARY_DIR}/bad_sim_config.yaml)
+  file(WRITE ${sim_bad_config} "drive:\n  max_linear: fast\n")
+  add_test(NAME sim.bad_world_exits_2
+           COMMAND bash -c "$<TARGET_FILE:marblebot-sim> --world /nonexistent/world.yaml 2> err.txt; s=$?; cat err.txt; [ $s -eq 2 ] && [ $(wc -l < err.txt) -eq 1 ] && grep -q world.yaml err.txt"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME sim.bad_config_exits_2
+           COMMAND bash -c "$<TARGET_FILE:marblebot-sim> --world ${CMAKE_SOURCE_DIR}/test/integration/sim_worlds/corridor.yaml --config ${sim_bad_config} 2> err2.txt; s=$?; cat err2.txt; [ $s -eq 2 ] && [ $(wc -l < err2.txt) -eq 1 ] && grep -q drive.max_linear err2.txt"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME sim.smoke_drive_bad_script_exits_2
+           COMMAND bash -c "$<TARGET_FILE:marblebot-smoke-drive> --script 'fly 2 s' --lcm-url memq://; [ $? -eq 2 ]")
+endif()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Two lockstep runs of marblebot-sim + marblebot-smoke-drive with the same world, seed and
+# config, each recorded over LCM by sim_recorder; the recordings must agree message for
+# message (MARBLE_EVENT sequence, final POSE_TRUTH, every scan and frame).
+# Usage: sim_lockstep_determinism.sh BIN_DIR RECORDER WORLD OUT_DIR
+set -euo pipefail
+# A camera frame (230 KB) is larger than the kernel's default socket buffer (208 KB):
+# ask LCM for a 4 MB receive buffer, or whole frames are lost between reads.
+export LCM_DEFAULT_URL="${LCM_DEFAULT_URL:-udpm://239.255.76.67:7667?ttl=0}&recv_buf_size=4194304"
+bin="$1"; recorder="$2"; world="$3"; out="$4"
+mkdir -p "$out"
+run() {
+  local log="$out/run$1.log"
+  "$recorder" record --out "$log" --timeout 50 & local rec=$!
+  "$bin/marblebot-smoke-drive" --speed 1.0 --turn-rate 1.0 \
+      --script "forward 4 s, left 30 deg, forward 2 s, right 60 deg, forward 3 s, turn 180 deg, forward 4 s" & local drv=$!
+  "$bin/marblebot-sim" --world "$world" --seed 7 --mode lockstep \
+      --expect marblebot-smoke-drive,sim-recorder --max-sim-time 20 > "$out/run$1.json"
+  wait $rec
+  wait $drv
+  cat "$out/run$1.json"
+}
+run 1
+run 2
+"$recorder" compare "$out/run1.log" "$out/run2.log" --min-events 1

@@ -1,0 +1,52 @@
+#include "sim/drive_script.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "common/input_error.h"
+
+namespace marblebot::sim {
+namespace {
+
+TEST(DriveScriptTest, ParsesTheExample) {
+  const auto s = parseDriveScript("forward 2 s, turn 90 deg, forward 3 s", {1.0, 0.5});
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_DOUBLE_EQ(s[0].duration, 2.0);
+  EXPECT_DOUBLE_EQ(s[0].command.linear, 1.0);
+  EXPECT_NEAR(s[1].duration, 0.5 * std::numbers::pi / 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(s[1].command.angular, 0.5);
+  EXPECT_DOUBLE_EQ(s[1].command.linear, 0.0);
+  EXPECT_NEAR(scriptDuration(s), 5.0 + std::numbers::pi, 1e-12);
+}
+
+TEST(DriveScriptTest, UnitsAndDirections) {
+  const auto s = parseDriveScript("back 1 m, right 1.5 rad, turn -90 deg, wait 2 s", {0.5, 1.0});
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_DOUBLE_EQ(s[0].duration, 2.0);
+  EXPECT_DOUBLE_EQ(s[0].command.linear, -0.5);
+  EXPECT_DOUBLE_EQ(s[1].command.angular, -1.0);
+  EXPECT_DOUBLE_EQ(s[1].duration, 1.5);
+  EXPECT_DOUBLE_EQ(s[2].command.angular, -1.0);
+  EXPECT_DOUBLE_EQ(s[3].command.linear, 0.0);
+}
+
+TEST(DriveScriptTest, PlaysBackOnTime) {
+  const auto s = parseDriveScript("forward 1 s, left 1 rad", {0.5, 1.0});
+  EXPECT_DOUBLE_EQ(scriptCommandAt(s, 0.0).linear, 0.5);
+  EXPECT_DOUBLE_EQ(scriptCommandAt(s, 0.9).linear, 0.5);
+  EXPECT_DOUBLE_EQ(scriptCommandAt(s, 1.0).angular, 1.0);  // 10 ticks of 0.1 s, not 11
+  EXPECT_DOUBLE_EQ(scriptCommandAt(s, 1.9).angular, 1.0);
+  EXPECT_DOUBLE_EQ(scriptCommandAt(s, 2.0).angular, 0.0);
+  EXPECT_DOUBLE_EQ(scriptCommandAt(s, 99.0).linear, 0.0);
+}
+
+TEST(DriveScriptTest, BadScriptsAreInputErrors) {
+  for (const char* bad : {"", "fly 2 s", "forward", "forward 2", "forward 2 km", "turn 90 s",
+                          "forward 2 s 3", "wait -1 s", "forward nan s"}) {
+    EXPECT_THROW(parseDriveScript(bad, {}), InputError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace marblebot::sim
