@@ -95,7 +95,12 @@ class SimNode {
         node_.spinOnce(50);
         continue;
       }
-      publishTick();
+      // Once per tick: after a SIM_CONTROL interrupted the wait, tick k's sensors are not
+      // published (and their noise not drawn) a second time.
+      if (published_tick_ != sim_.tick()) {
+        publishTick();
+        published_tick_ = sim_.tick();
+      }
       if (sim_.allCollected()) {
         reason = "all_collected";
         break;
@@ -196,6 +201,12 @@ class SimNode {
     control_changed_ = false;
     if (reset_) {
       sim_.reset(*reset_);
+      published_tick_ = -1;
+      // realtime pacing and the status rate start over with simulation time.
+      start_wall_ = Clock::now();
+      paused_seconds_ = 0.0;
+      pause_start_ = start_wall_;
+      status_sim_ = 0.0;
       logInfo("reset with seed ", *reset_);
       reset_.reset();
       pending_.reset();
@@ -313,6 +324,7 @@ class SimNode {
   std::optional<std::uint64_t> reset_;
   bool pause_request_ = false, paused_ = false, quit_ = false, control_changed_ = false;
   long timeouts_ = 0;
+  std::int64_t published_tick_ = -1;
   Clock::time_point start_wall_, status_wall_, pause_start_;
   double status_sim_ = 0.0, last_rtf_ = 0.0, paused_seconds_ = 0.0;
   std::vector<float> ranges_;

@@ -1,6 +1,6 @@
 # marblebot-sim as real processes over UDP multicast, each scenario in a private namespace.
 if(TARGET marblebot-sim AND TARGET marblebot-smoke-drive)
-  foreach(tool sim_recorder lcm_garbage)
+  foreach(tool sim_recorder lcm_garbage sim_control_probe)
     add_executable(${tool} ${tool}.cc)
     target_include_directories(${tool} PRIVATE ${CMAKE_SOURCE_DIR})
     target_link_libraries(${tool} PRIVATE marblebot_lcm_node CLI11::CLI11)
@@ -19,4 +19,9 @@ if(TARGET marblebot-sim AND TARGET marblebot-smoke-drive)
   marblebot_integration_test(integration.sim_garbage TIMEOUT 60 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/sim_garbage.sh ${CMAKE_BINARY_DIR}/bin
     $<TARGET_FILE:lcm_garbage> ${SIM_TEST_WORLD})
+
+  # SIM_CONTROL: pause holds simulation time, resume moves it, reset takes a new seed, quit.
+  marblebot_integration_test(integration.sim_control TIMEOUT 60 COMMAND
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim_control.sh ${CMAKE_BINARY_DIR}/bin
+    $<TARGET_FILE:sim_control_probe> ${SIM_TEST_WORLD})
 endif()

@@ -9,7 +9,7 @@ export LCM_DEFAULT_URL="${LCM_DEFAULT_URL:-udpm://239.255.76.67:7667?ttl=0}&recv
 bin="$1"; garbage="$2"; world="$3"
 "$bin/marblebot-sim" --world "$world" --mode realtime --max-sim-time 60 > /tmp/sim_garbage.$$.json & sim=$!
 status=0
-"$garbage" --timeout 20 || status=$?
+"$garbage" --timeout 20 || { status=$?; kill $sim 2>/dev/null || true; }
 wait $sim || { echo "marblebot-sim exited with $?"; exit 1; }
 cat /tmp/sim_garbage.$$.json
 grep -q '"reason":"quit"' /tmp/sim_garbage.$$.json || { echo "sim did not stop on quit"; status=1; }
