@@ -40,9 +40,9 @@ Physics::Physics(const World& world, const std::vector<SceneMarble>& marbles,
                  const SimConfig& config)
     : config_(config) {
   ensureOde();
-  // QuickStep reorders constraints with ODE's global RNG; reseeding it here makes every
-  // run from construction on identical, also several runs in one process.
-  dRandSetSeed(0);
+  // ODE's per-thread collision data (a no-op when this thread already has it), so
+  // simulators may run in several threads.
+  dAllocateODEDataForThread(dAllocateMaskAll);
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, -config.physics.gravity);
   dWorldSetERP(world_, config.physics.erp);
@@ -166,14 +166,16 @@ void Physics::nearCallback(dGeomID a, dGeomID b) {
     std::swap(a, b);
     std::swap(ta, tb);
   }
+  // The tyre sphere stands in for the wheel on the floor only; walls and marbles meet the
+  // wheel's cylinder (the sphere bulges 8.5 cm beyond it sideways).
+  if ((ta->kind == kTyre) != (tb->kind == kFloor) && (ta->kind == kTyre || ta->kind == kWheel)) {
+    return;
+  }
   dContact contact[kMaxContacts];
   if (tb->kind == kMarble) {
     if (config_.marbles.collect && dCollide(a, b, 1, &contact[0].geom, sizeof(dContact)) > 0) {
       current_.collected.push_back(tb->index);
     }
-    return;
-  }
-  if ((ta->kind == kWheel && tb->kind == kFloor) || (ta->kind == kTyre && tb->kind != kFloor)) {
     return;
   }
   const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
@@ -218,7 +220,11 @@ StepContacts Physics::step() {
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(static_space_),
                  this, &odeNearCallback);
   if (config_.physics.quickstep) {
+    // QuickStep reorders constraints with ODE's one global RNG: each Physics keeps its own
+    // stream of it, so runs are identical however many simulators a process steps.
+    dRandSetSeed(ode_rand_seed_);
     dWorldQuickStep(world_, config_.physics.step);
+    ode_rand_seed_ = dRandGetSeed();
   } else {
     dWorldStep(world_, config_.physics.step);
   }

@@ -73,6 +73,8 @@ class Physics {
   std::vector<dGeomID> marble_geoms_;  // by marble id (null for ids not spawned)
   std::size_t wall_box_count_ = 0;
 
+  unsigned long ode_rand_seed_ = 0;  // this world's state of ODE's global RNG
+
   // Per step.
   StepContacts current_;
   // Collision events: steps since the last wall contact.

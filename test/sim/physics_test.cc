@@ -145,15 +145,23 @@ TEST_F(PhysicsTest, DrivingIntoAWallIsOneCollision) {
 
 TEST_F(PhysicsTest, SameSeedSameCommandsSameBits) {
   const World world = openWorld(200, 5, 0.3);
-  auto run = [&] {
-    Simulator sim(world, SimConfig{}, 7);
+  auto drive = [](Simulator& sim) {
     for (int tick = 0; tick < 60; ++tick) {
       sim.command({1.0, std::sin(0.1 * tick)});
       sim.advanceTick();
     }
-    return std::tuple{sim.truePose().x, sim.truePose().y, sim.odomPose().x, sim.marblesRemaining()};
+    return std::tuple{sim.truePose().x, sim.truePose().y,       sim.truePose().theta,
+                      sim.odomPose().x, sim.marblesRemaining(), sim.wallCollisions()};
   };
-  EXPECT_EQ(run(), run());
+  for (bool quickstep : {false, true}) {
+    SimConfig config;
+    config.physics.quickstep = quickstep;
+    Simulator a(world, config, 7), b(world, config, 7);
+    const auto first = drive(a);
+    EXPECT_EQ(first, drive(b)) << "quickstep " << quickstep;
+    a.reset();  // a reset run is the same run again
+    EXPECT_EQ(first, drive(a)) << "quickstep " << quickstep;
+  }
 }
 
 TEST_F(PhysicsTest, ResetRestoresTheStart) {
