@@ -1,6 +1,7 @@
 // sim_control_probe: drives marblebot-sim through SIM_CONTROL and checks each effect on
 // its SIM_STATUS (never by sleeping): pause => simulation time stands still across two
-// reports; resume => it moves again; reset with seed 42 => it starts over; quit.
+// reports; resume => it moves again; reset with seed 42 (while paused) => back to t = 0;
+// quit.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <functional>
@@ -64,9 +65,12 @@ int run(double timeout) {
   const std::int64_t paused_at = last.utime;
   send(sim_control_t::COMMAND_RESUME);
   if (!await("resumed", [&](const auto& s) { return !s.paused && s.utime > paused_at; })) return 1;
-  const std::int64_t before_reset = statuses.back().utime;
+  // Reset while paused: the sim starts over at t = 0 and stays paused there, which no
+  // timing of the 1 Hz reports can confuse.
+  send(sim_control_t::COMMAND_PAUSE);
+  if (!await("paused again", [](const auto& s) { return s.paused; })) return 1;
   send(sim_control_t::COMMAND_RESET, true, 42);
-  if (!await("reset", [&](const auto& s) { return s.utime < before_reset; })) return 1;
+  if (!await("reset to t = 0", [](const auto& s) { return s.paused && s.utime == 0; })) return 1;
   for (int i = 0; i < 3; ++i) send(sim_control_t::COMMAND_QUIT);
   std::cout << "sim_control_probe: pause held t = " << paused_at * 1e-6
             << " s, resume and reset took effect\n";
