@@ -77,9 +77,14 @@ class SimNode {
   }
 
   int run() {
+    if (!waitForExpected()) {
+      if (!LcmNode::stopRequested()) return kExitFailure;
+      finish("signal");
+      return kExitOk;
+    }
+    // Wall time (pacing, status, summary) counts from tick 0, after the expected nodes.
     start_wall_ = Clock::now();
     status_wall_ = start_wall_;
-    if (!waitForExpected()) return kExitFailure;
     node_.setState("running");
     logInfo("running ", sim_.world().name, " seed ", sim_.seed(), " in ", options_.mode, " mode, ",
             sim_.marblesTotal(), " marbles");
@@ -358,7 +363,7 @@ int main(int argc, char** argv) {
                  "world YAML or floor-plan PNG (default: worlds/bigworld.yaml, else the "
                  "reference bigworld)");
   app.add_option("--config", o.config, "YAML config over the defaults (see sim/sim.yaml)");
-  app.add_option("--seed", o.seed, "seed of the marble positions and the sensor noise")
+  app.add_option("--seed", o.seed, "seed of the marble positions and the sensor and odometry noise")
       ->capture_default_str();
   app.add_option("--mode", o.mode, "realtime, fast or lockstep")
       ->check(CLI::IsMember({"realtime", "fast", "lockstep"}))
