@@ -36,8 +36,14 @@ std::string unavailableMessage(const std::string& url) {
 
 }  // namespace
 
+std::string withReceiveBuffer(const std::string& url) {
+  if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos) return url;
+  return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=" +
+         std::to_string(kReceiveBufferBytes);
+}
+
 LcmNode::LcmNode(std::string name, const std::string& url)
-    : name_(std::move(name)), lcm_(std::make_unique<lcm::LCM>(url)) {
+    : name_(std::move(name)), lcm_(std::make_unique<lcm::LCM>(withReceiveBuffer(url))) {
   if (!lcm_->good()) throw LcmUnavailable(unavailableMessage(url));
   installStopHandlers();
   next_heartbeat_ = std::chrono::steady_clock::now();

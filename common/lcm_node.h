@@ -20,6 +20,14 @@ class LcmUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A CAMERA frame is 230 KB, several LCM fragments; the kernel's default UDP receive
+// buffer (about 208 KB) cannot hold one, so a busy receiver drops frames. Nodes ask for
+// this much on udpm URLs that do not set recv_buf_size themselves (the kernel caps it at
+// net.core.rmem_max).
+inline constexpr int kReceiveBufferBytes = 4 * 1024 * 1024;
+// `url` with recv_buf_size=kReceiveBufferBytes added when it is a udpm URL without one.
+std::string withReceiveBuffer(const std::string& url);
+
 struct NodeCounters {
   std::int64_t messages_in = 0;
   std::int64_t decode_errors = 0;

@@ -55,6 +55,16 @@ TEST(LcmUrl, FlagThenEnvironmentThenDefault) {
   ::unsetenv("LCM_DEFAULT_URL");
 }
 
+TEST(LcmUrl, UdpmGetsAReceiveBufferBigEnoughForACameraFrame) {
+  EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667?ttl=0"),
+            "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");
+  EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667"),
+            "udpm://239.255.76.67:7667?recv_buf_size=4194304");
+  EXPECT_EQ(withReceiveBuffer("udpm://239.255.76.67:7667?recv_buf_size=1000"),
+            "udpm://239.255.76.67:7667?recv_buf_size=1000");
+  EXPECT_EQ(withReceiveBuffer("memq://"), "memq://");
+}
+
 TEST(LcmNode, UnopenableUrlSaysWhy) {
   EXPECT_THROW(LcmNode("test-node", "nosuchprovider://"), LcmUnavailable);
 }
