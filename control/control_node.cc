@@ -1,0 +1,151 @@
+// marblebot-control: SCAN + pose + GOAL in, DRIVE out, one DRIVE per SCAN tagged with its
+// tick. All decisions are in marblebot_control (ControlLoop, FuzzyController); this file
+// converts messages, validates them (a bad one is counted and dropped) and logs changes.
+#include <cmath>
+#include <marblebot/drive_command_t.hpp>
+#include <marblebot/laser_scan_t.hpp>
+#include <marblebot/nav_goal_t.hpp>
+#include <marblebot/pose2d_t.hpp>
+
+#include "common/cli.h"
+#include "common/lcm_node.h"
+#include "common/log.h"
+#include "control/control_config.h"
+#include "control/control_loop.h"
+
+namespace mb = marblebot;
+namespace ctl = marblebot::control;
+
+namespace {
+
+constexpr const char* kName = "marblebot-control";
+
+ctl::Scan toScan(const mb::laser_scan_t& m) {
+  ctl::Scan s;
+  s.utime = m.utime;
+  s.tick = m.tick;
+  s.angle_min = m.angle_min;
+  s.angle_increment = m.angle_increment;
+  s.range_min = m.range_min;
+  s.range_max = m.range_max;
+  s.mount = mb::Vec2(m.mount_x, m.mount_y);
+  s.ranges = m.ranges;
+  return s;
+}
+
+bool validKind(std::int8_t kind) {
+  return kind >= mb::nav_goal_t::KIND_NONE && kind <= mb::nav_goal_t::KIND_MARBLE;
+}
+
+class ControlNode {
+ public:
+  ControlNode(const ctl::ControlConfig& config, const std::string& url)
+      : config_(config),
+        controller_(config.controller),
+        loop_(controller_, config.loop),
+        node_(kName, url) {
+    node_.subscribe<mb::laser_scan_t>(config_.channels.scan,
+                                      [this](const mb::laser_scan_t& m) { onScan(m); });
+    node_.subscribe<mb::pose2d_t>(config_.channels.pose,
+                                  [this](const mb::pose2d_t& m) { onPose(m); });
+    node_.subscribe<mb::nav_goal_t>(config_.channels.goal,
+                                    [this](const mb::nav_goal_t& m) { onGoal(m); });
+    mb::logInfo("engine ", config_.controller.engine_path, "; listening on ", config_.channels.scan,
+                ", ", config_.channels.pose, ", ", config_.channels.goal, "; publishing ",
+                config_.channels.drive);
+  }
+
+  int run() {
+    node_.publishHeartbeat();  // lockstep waits for this before tick 0
+    node_.spin();
+    mb::logInfo("stopping: ", node_.counters().messages_in, " messages in, ",
+                node_.counters().decode_errors, " decode errors, ", node_.counters().dropped,
+                " dropped");
+    return mb::kExitOk;
+  }
+
+ private:
+  void drop(const std::string& channel, const char* why) {
+    node_.countDropped();
+    if (++drops_logged_ <= 20) mb::logWarn("dropped a message on ", channel, ": ", why);
+  }
+
+  void onScan(const mb::laser_scan_t& m) {
+    ctl::Scan scan = toScan(m);
+    if (const char* problem = ctl::scanProblem(scan)) return drop(config_.channels.scan, problem);
+    publish(loop_.onScan(scan));
+  }
+
+  void onPose(const mb::pose2d_t& m) {
+    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta) ||
+        !std::isfinite(m.v) || !std::isfinite(m.omega)) {
+      return drop(config_.channels.pose, "pose is not finite");
+    }
+    node_.setSimTime(m.utime);
+    if (auto out = loop_.onPose({m.utime, {m.x, m.y, m.theta}, m.v, m.omega})) publish(*out);
+  }
+
+  void onGoal(const mb::nav_goal_t& m) {
+    if (!validKind(m.kind)) return drop(config_.channels.goal, "unknown kind");
+    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.tolerance) ||
+        m.tolerance < 0.0) {
+      return drop(config_.channels.goal, "position or tolerance is not valid");
+    }
+    ctl::Goal goal;
+    goal.utime = m.utime;
+    goal.kind = static_cast<ctl::GoalKind>(m.kind);
+    goal.position = mb::Vec2(m.x, m.y);
+    goal.tolerance = m.tolerance;
+    loop_.onGoal(goal);
+  }
+
+  void publish(const ctl::DriveOutput& out) {
+    mb::drive_command_t cmd;
+    cmd.utime = out.utime;
+    cmd.tick = out.tick;
+    cmd.linear = out.drive.linear;
+    cmd.angular = out.drive.angular;
+    node_.publish(config_.channels.drive, cmd);
+    node_.setLastTick(out.tick);
+    if (out.mode != last_mode_) {
+      mb::logInfo("tick ", out.tick, ": ", ctl::modeName(out.mode));
+      last_mode_ = out.mode;
+    }
+  }
+
+  ctl::ControlConfig config_;
+  ctl::FuzzyController controller_;
+  ctl::ControlLoop loop_;
+  mb::LcmNode node_;
+  ctl::Mode last_mode_ = ctl::Mode::kNoGoal;
+  int drops_logged_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "marblebot-control: fuzzy obstacle avoidance and goal seeking (FuzzyLite).\n"
+      "Subscribes SCAN, the pose channel (POSE_TRUTH) and GOAL; publishes one DRIVE per\n"
+      "SCAN, tagged with its tick, clamped to the drive limits. Stops (zero DRIVE) without\n"
+      "a GOAL, with a stale one, or when SCAN stops for the deadman time (sim time)."};
+  std::string url;
+  std::string config_path;
+  std::string engine;
+  std::string pose_channel;
+  mb::addLcmUrlOption(app, url);
+  app.add_option("--config", config_path, "YAML parameters (see control/control.yaml)");
+  app.add_option(
+      "--engine", engine,
+      "FuzzyLite .fll engine (overrides the config; default " + ctl::defaultEnginePath() + ")");
+  app.add_option("--pose-channel", pose_channel,
+                 "pose source channel (overrides the config; default POSE_TRUTH)");
+  return mb::runMain(kName, app, argc, argv, [&] {
+    ctl::ControlConfig config =
+        config_path.empty() ? ctl::defaultControlConfig() : ctl::loadControlConfig(config_path);
+    if (!engine.empty()) config.controller.engine_path = engine;
+    if (!pose_channel.empty()) config.channels.pose = pose_channel;
+    ControlNode node(config, mb::resolveLcmUrl(url));
+    return node.run();
+  });
+}

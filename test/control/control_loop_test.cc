@@ -1,0 +1,113 @@
+// The timing rules on simulation time: one answer per scan, tagged; stop without a goal,
+// with a stale goal, without a pose; the deadman when scans stop.
+#include "control/control_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "test/control/synthetic_scan.h"
+
+namespace marblebot::control {
+namespace {
+
+constexpr std::int64_t kTick = 100'000;  // 0.1 s
+
+struct LoopFixture : ::testing::Test {
+  LoopFixture() : controller(config()), loop(controller, LoopConfig{}) {}
+  static ControllerConfig config() {
+    ControllerConfig c;
+    c.engine_path = testing::engineFile("obstacle_goal.fll");
+    return c;
+  }
+  Scan scanAt(std::int64_t k) const { return testing::ScanBuilder{}.build(k * kTick, k); }
+  TimedPose poseAt(std::int64_t utime) const { return {utime, Pose2D{}, 0.0, 0.0}; }
+  Goal goalAt(std::int64_t utime, GoalKind kind = GoalKind::kWaypoint) const {
+    Goal g;
+    g.utime = utime;
+    g.kind = kind;
+    g.position = Vec2(5.0, 0.0);
+    return g;
+  }
+
+  FuzzyController controller;
+  ControlLoop loop;
+};
+
+TEST_F(LoopFixture, EveryScanIsAnsweredWithItsTickAndUtime) {
+  loop.onPose(poseAt(3 * kTick));
+  loop.onGoal(goalAt(3 * kTick));
+  const DriveOutput out = loop.onScan(scanAt(3));
+  EXPECT_EQ(out.tick, 3);
+  EXPECT_EQ(out.utime, 3 * kTick);
+  EXPECT_EQ(out.mode, Mode::kDriving);
+  EXPECT_GT(out.drive.linear, 1.0);
+}
+
+TEST_F(LoopFixture, NoGoalOrKindNoneStops) {
+  loop.onPose(poseAt(0));
+  DriveOutput out = loop.onScan(scanAt(0));
+  EXPECT_EQ(out.mode, Mode::kNoGoal);
+  EXPECT_EQ(out.drive.linear, 0.0);
+  EXPECT_EQ(out.tick, 0);
+  loop.onGoal(goalAt(kTick, GoalKind::kNone));
+  out = loop.onScan(scanAt(1));
+  EXPECT_EQ(out.mode, Mode::kNoGoal);
+  EXPECT_EQ(out.drive.angular, 0.0);
+}
+
+TEST_F(LoopFixture, StaleGoalStopsAndAFreshOneDrivesAgain) {
+  loop.onGoal(goalAt(0));
+  for (std::int64_t k = 0; k <= 15; ++k) {
+    loop.onPose(poseAt(k * kTick));
+    const DriveOutput out = loop.onScan(scanAt(k));
+    if (k <= 10) {
+      EXPECT_EQ(out.mode, Mode::kDriving) << k;  // 1.0 s old is still fresh
+    } else {
+      EXPECT_EQ(out.mode, Mode::kStaleGoal) << k;
+      EXPECT_EQ(out.drive.linear, 0.0);
+    }
+  }
+  loop.onGoal(goalAt(15 * kTick));
+  EXPECT_EQ(loop.onScan(scanAt(15)).mode, Mode::kDriving);
+}
+
+TEST_F(LoopFixture, NoPoseStops) {
+  loop.onGoal(goalAt(0));
+  EXPECT_EQ(loop.onScan(scanAt(0)).mode, Mode::kNoPose);
+  loop.onPose(poseAt(0));
+  EXPECT_EQ(loop.onScan(scanAt(1)).mode, Mode::kDriving) << "0.1 s old pose is bridged";
+  EXPECT_EQ(loop.onScan(scanAt(6)).mode, Mode::kNoPose) << "0.6 s old pose is not";
+}
+
+TEST_F(LoopFixture, OldPoseIsAdvancedAlongItsVelocities) {
+  loop.onGoal(goalAt(0));
+  TimedPose p = poseAt(0);
+  p.v = 1.0;
+  p.omega = 0.0;
+  loop.onPose(p);
+  const DriveOutput out = loop.onScan(scanAt(2));  // 0.2 s later: the robot is at x = 0.2
+  ASSERT_TRUE(out.step);
+  EXPECT_NEAR(out.step->goal.distance, 4.8, 1e-9);
+}
+
+TEST_F(LoopFixture, DeadmanStopsWhenScansStopAndRepeatsAtTheTickRate) {
+  loop.onGoal(goalAt(0));
+  loop.onPose(poseAt(0));
+  loop.onScan(scanAt(0));
+  int stops = 0;
+  for (std::int64_t utime = 4'000; utime <= 1'000'000; utime += 4'000) {  // 250 Hz poses
+    if (auto out = loop.onPose(poseAt(utime))) {
+      ++stops;
+      EXPECT_GT(utime, 500'000) << "not before 0.5 s without a scan";
+      EXPECT_EQ(out->mode, Mode::kScanTimeout);
+      EXPECT_EQ(out->tick, 0) << "tagged with the last scan's tick";
+      EXPECT_EQ(out->drive.linear, 0.0);
+      EXPECT_EQ(out->drive.angular, 0.0);
+    }
+  }
+  EXPECT_EQ(stops, 5) << "0.5..1.0 s: one stop per 0.1 s";
+  loop.onScan(scanAt(10));
+  EXPECT_FALSE(loop.onPose(poseAt(1'004'000)).has_value()) << "scans are back";
+}
+
+}  // namespace
+}  // namespace marblebot::control

@@ -1,0 +1,167 @@
+// The shipped engine (control/obstacle_goal.fll) driven with known situations: values in,
+// the command out, through real FuzzyLite.
+#include "control/controller.h"
+
+#include <gtest/gtest.h>
+
+#include "test/control/synthetic_scan.h"
+
+namespace marblebot::control {
+namespace {
+
+using testing::Circle;
+using testing::ScanBuilder;
+using testing::Segment;
+
+ControllerConfig shippedConfig() {
+  ControllerConfig c;
+  c.engine_path = testing::engineFile("obstacle_goal.fll");
+  return c;
+}
+
+Goal waypoint(double x, double y) {
+  Goal g;
+  g.kind = GoalKind::kWaypoint;
+  g.position = Vec2(x, y);
+  return g;
+}
+
+// The robot at the origin heading +x; a goal at (x, y) in that frame.
+ControlStep stepAt(FuzzyController& c, const ScanBuilder& world, const Goal& goal) {
+  return c.step(world.build(), Pose2D{}, goal);
+}
+
+TEST(FuzzyController, FreePathDrivesStraightAtTheGoalAtFullSpeed) {
+  FuzzyController c(shippedConfig());
+  const ControlStep s = stepAt(c, ScanBuilder{}, waypoint(6.0, 0.0));
+  EXPECT_NEAR(s.drive.linear, 1.2, 1e-9);
+  EXPECT_NEAR(s.drive.angular, 0.0, 1e-9);
+}
+
+TEST(FuzzyController, FreePathTurnsTowardsTheGoalSide) {
+  FuzzyController c(shippedConfig());
+  const ControlStep left = stepAt(c, ScanBuilder{}, waypoint(4.0, 2.0));  // ~27° left
+  const ControlStep right = stepAt(c, ScanBuilder{}, waypoint(4.0, -2.0));
+  EXPECT_GT(left.drive.angular, 0.3);
+  EXPECT_LT(right.drive.angular, -0.3);
+  EXPECT_NEAR(left.drive.angular, -right.drive.angular, 1e-9);
+  EXPECT_GT(left.drive.linear, 0.2);  // still moving while it turns a little
+}
+
+TEST(FuzzyController, GoalBehindTurnsInPlace) {
+  FuzzyController c(shippedConfig());
+  for (const double y : {0.3, -0.3}) {
+    const ControlStep s = stepAt(c, ScanBuilder{}, waypoint(-5.0, y));
+    EXPECT_EQ(s.drive.linear, 0.0) << "y=" << y;
+    EXPECT_GT(std::abs(s.drive.angular), 1.0) << "y=" << y;
+    EXPECT_EQ(s.drive.angular > 0.0, y > 0.0) << "turns the short way round";
+  }
+}
+
+TEST(FuzzyController, WallDeadAheadSlowsDownAndTurnsAway) {
+  FuzzyController c(shippedConfig());
+  for (const double ahead : {0.7, 0.5}) {  // wall distance from the robot centre
+    ScanBuilder world;
+    world.segments.push_back({{ahead, -3.0}, {ahead, 3.0}});
+    const ControlStep s = stepAt(c, world, waypoint(5.0, 0.0));
+    EXPECT_LE(s.drive.linear, ahead > 0.6 ? 0.35 : 0.05) << ahead;  // free path: 1.2
+    EXPECT_GE(std::abs(s.drive.angular), ahead > 0.6 ? 0.5 : 0.7) << ahead;
+  }
+}
+
+TEST(FuzzyController, ObstacleAheadLeftTurnsRightAndViceVersa) {
+  FuzzyController c(shippedConfig());
+  ScanBuilder left_box;
+  left_box.circles.push_back({{0.8, 0.25}, 0.2});
+  ScanBuilder right_box;
+  right_box.circles.push_back({{0.8, -0.25}, 0.2});
+  const ControlStep l = stepAt(c, left_box, waypoint(5.0, 0.0));
+  const ControlStep r = stepAt(c, right_box, waypoint(5.0, 0.0));
+  EXPECT_LT(l.drive.angular, -0.5);
+  EXPECT_GT(r.drive.angular, 0.5);
+  EXPECT_LT(l.drive.linear, 0.6);  // slower than on a free path (1.2)
+}
+
+TEST(FuzzyController, ObstacleAheadTurnsToTheOpenSide) {
+  FuzzyController c(shippedConfig());
+  ScanBuilder world;
+  world.segments.push_back({{0.7, -3.0}, {0.7, 3.0}});    // wall ahead
+  world.segments.push_back({{-1.0, -0.6}, {0.7, -0.6}});  // and a wall close on the right
+  const ControlStep s = stepAt(c, world, waypoint(5.0, -0.2));
+  EXPECT_GT(s.drive.angular, 0.5) << "left is open, right is closed";
+}
+
+TEST(FuzzyController, MarbleGoalDrivesIntoItsShortBeams) {
+  FuzzyController c(shippedConfig());
+  ScanBuilder world;
+  world.circles.push_back({{0.95, 0.0}, 0.5});  // marble surface 0.45 m from the centre
+  Goal marble = waypoint(0.95, 0.0);
+  marble.kind = GoalKind::kMarble;
+  const ControlStep m = stepAt(c, world, marble);
+  EXPECT_GT(m.scan.beams_excluded, 10);
+  EXPECT_EQ(m.scan.front, c.config().scan.max_range) << "the marble is not an obstacle";
+  EXPECT_FALSE(m.arrived);
+  EXPECT_GE(m.drive.linear, 0.3);
+  EXPECT_NEAR(m.drive.angular, 0.0, 0.05);
+
+  // The same circle as an ordinary obstacle in front of a waypoint: the robot stops.
+  ScanBuilder blocked = world;
+  const ControlStep w = stepAt(c, blocked, waypoint(3.0, 0.0));
+  EXPECT_LT(w.drive.linear, 0.05);
+}
+
+TEST(FuzzyController, MarbleGoalStillKeepsClearOfWalls) {
+  FuzzyController c(shippedConfig());
+  ScanBuilder world;
+  world.circles.push_back({{2.0, 0.6}, 0.5});
+  world.segments.push_back({{-1.0, 0.35}, {1.0, 0.35}});  // wall 0.35 m on the left
+  Goal marble = waypoint(2.0, 0.6);
+  marble.kind = GoalKind::kMarble;
+  const ControlStep s = stepAt(c, world, marble);
+  EXPECT_NEAR(s.scan.obstacle_distance, 0.35, 0.02) << "the wall still counts";
+  EXPECT_LT(s.drive.angular, 0.0) << "steers away from the wall, not into it";
+}
+
+TEST(FuzzyController, ArrivedWaypointStops) {
+  FuzzyController c(shippedConfig());
+  Goal g = waypoint(0.2, 0.05);
+  g.tolerance = 0.3;
+  const ControlStep s = stepAt(c, ScanBuilder{}, g);
+  EXPECT_TRUE(s.arrived);
+  EXPECT_EQ(s.drive.linear, 0.0);
+  EXPECT_EQ(s.drive.angular, 0.0);
+}
+
+TEST(FuzzyController, LimitsNeverExceededOverASweep) {
+  for (const DriveLimits limits : {DriveLimits{}, DriveLimits{0.5, 0.8}}) {
+    ControllerConfig config = shippedConfig();
+    config.limits = limits;
+    FuzzyController c(config);
+    double max_v = 0.0;
+    double max_w = 0.0;
+    for (double od : {0.1, 0.4, 0.7, 1.2, 3.0, 6.0})
+      for (double ob = -2.5; ob <= 2.5; ob += 0.5)
+        for (double fr : {0.2, 0.6, 1.5, 5.0})
+          for (double ls : {0.3, 1.5, 4.0})
+            for (double rs : {0.3, 1.5, 4.0})
+              for (double gd : {0.0, 0.5, 2.0, 12.0})
+                for (double gb = -3.2; gb <= 3.2; gb += 0.4)
+                  for (bool marble : {false, true}) {
+                    ScanFeatures sf{od, ob, fr, ls, rs, 0, 0};
+                    GoalFeatures gf;
+                    gf.distance = gd;
+                    gf.bearing = gb;
+                    gf.marble = marble;
+                    const DriveCommand d = c.evaluate(sf, gf);
+                    ASSERT_TRUE(std::isfinite(d.linear) && std::isfinite(d.angular));
+                    max_v = std::max(max_v, std::abs(d.linear));
+                    max_w = std::max(max_w, std::abs(d.angular));
+                  }
+    EXPECT_LE(max_v, limits.max_linear);
+    EXPECT_LE(max_w, limits.max_angular);
+    EXPECT_GT(max_v, 0.4 * limits.max_linear) << "the sweep reached fast commands";
+  }
+}
+
+}  // namespace
+}  // namespace marblebot::control
