@@ -2,3 +2,11 @@
 marblebot_executable(marblebot-world
   SOURCES world_tool.cc
   DEPS marblebot_common nlohmann_json::nlohmann_json)
+
+# control: the controller-step benchmark and the membership-function / surface plotter.
+marblebot_executable(marblebot-bench-control
+  SOURCES bench_control.cc
+  DEPS marblebot_control benchmark::benchmark)
+marblebot_executable(marblebot-fuzzy-plot
+  SOURCES fuzzy_plot.cc
+  DEPS marblebot_control PkgConfig::FUZZYLITE CLI11::CLI11)
