@@ -2,8 +2,8 @@
 # The library is plain C++ (no LCM); the node is a thin LCM wrapper around it.
 marblebot_library(marblebot_control
   SOURCES fuzzy_engine.cc scan_features.cc goal_features.cc controller.cc control_loop.cc
-          control_config.cc
-  DEPS marblebot_common PkgConfig::FUZZYLITE PkgConfig::YAMLCPP)
+          control_config.cc eval_scenarios.cc
+  DEPS marblebot_common PkgConfig::FUZZYLITE PkgConfig::YAMLCPP PkgConfig::OPENCV)
 target_compile_definitions(marblebot_control PRIVATE
   MARBLEBOT_CONTROL_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

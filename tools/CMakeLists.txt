@@ -10,3 +10,9 @@ marblebot_executable(marblebot-bench-control
 marblebot_executable(marblebot-fuzzy-plot
   SOURCES fuzzy_plot.cc
   DEPS marblebot_control PkgConfig::FUZZYLITE CLI11::CLI11)
+# The in-process evaluation needs the simulator library (marblebot_sim with its sensors).
+if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors)
+  marblebot_executable(marblebot-control-eval
+    SOURCES control_eval.cc
+    DEPS marblebot_control marblebot_sim PkgConfig::OPENCV nlohmann_json::nlohmann_json CLI11::CLI11)
+endif()
