@@ -3,6 +3,10 @@ marblebot_executable(marblebot-world
   SOURCES world_tool.cc
   DEPS marblebot_common nlohmann_json::nlohmann_json)
 
+marblebot_executable(marblebot-draw-world
+  SOURCES draw_world.cc
+  DEPS marblebot_common PkgConfig::YAMLCPP PkgConfig::OPENCV)
+
 # control: the controller-step benchmark and the membership-function / surface plotter.
 marblebot_executable(marblebot-bench-control
   SOURCES bench_control.cc
