@@ -95,7 +95,8 @@ std::vector<EvalScenario> roomScenarios(const World& world, const WallDistance& 
       const Pixel p{c, r};
       const int label = world.rooms.empty() ? 1 : world.rooms.labelAt(p);
       if (label == 0 || label == skip_label) continue;
-      if (walls.coarse(world.grid.pixelCentre(p)) >= config.start_clearance) spots[label].push_back(p);
+      if (walls.coarse(world.grid.pixelCentre(p)) >= config.start_clearance)
+        spots[label].push_back(p);
     }
   }
   std::vector<int> labels;

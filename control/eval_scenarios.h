@@ -5,17 +5,16 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "common/world.h"
 
 namespace marblebot::control {
 
 struct EvalScenario {
-  std::string kind;       // "room", "doorway", "corridor"
+  std::string kind;  // "room", "doorway", "corridor"
   int index = 0;
   Pose2D start;
   std::vector<Vec2> waypoints;  // driven in order; the last is the goal
@@ -26,11 +25,11 @@ struct EvalScenario {
 };
 
 struct ScenarioConfig {
-  double start_clearance = 0.6;  // m, robot centre to the nearest wall at start and goal
-  double path_clearance = 0.35;  // m, what a reachable path and line of sight need
-  double min_distance = 2.0;     // m between start and goal (room goals)
-  double max_distance = 12.0;    // m
-  double doorway_offset = 2.0;   // m from the doorway centre to start and goal
+  double start_clearance = 0.6;   // m, robot centre to the nearest wall at start and goal
+  double path_clearance = 0.35;   // m, what a reachable path and line of sight need
+  double min_distance = 2.0;      // m between start and goal (room goals)
+  double max_distance = 12.0;     // m
+  double doorway_offset = 2.0;    // m from the doorway centre to start and goal
   double corridor_spacing = 4.0;  // m between corridor waypoints
 };
 
@@ -52,9 +51,9 @@ class WallDistance {
 // `count` start/goal pairs in the same room (corridor excluded when `skip_label` > 0),
 // both with start_clearance, min..max apart, the goal reachable from the start inside the
 // room on cells with path_clearance; rooms drawn uniformly, random start heading.
-std::vector<EvalScenario> roomScenarios(const World& world, const WallDistance& walls,
-                                        int count, std::uint64_t seed,
-                                        const ScenarioConfig& config = {}, int skip_label = 0);
+std::vector<EvalScenario> roomScenarios(const World& world, const WallDistance& walls, int count,
+                                        std::uint64_t seed, const ScenarioConfig& config = {},
+                                        int skip_label = 0);
 
 // For each doorway between two labelled rooms, a passage each way: start doorway_offset
 // before the doorway along its normal (heading through it ± 0.5 rad), goal as far past it.

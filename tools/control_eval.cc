@@ -4,16 +4,15 @@
 // deterministic experiments): each tick the simulator's scan and true pose go through the
 // same ControlLoop the node runs, and its DRIVE is applied before the next tick.
 // Prints a table, writes a CSV (one row per run) and a PNG of the trajectories.
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "common/cli.h"
@@ -38,17 +37,19 @@ struct RunResult {
   const ctl::EvalScenario* scenario = nullptr;
   bool reached = false;
   std::int64_t collisions = 0;
-  double time = 0.0;          // s of simulation time to the goal (or the limit)
-  double path = 0.0;          // m driven
-  double closest = 1e9;       // m, robot centre to the nearest wall, over every physics step
+  double time = 0.0;       // s of simulation time to the goal (or the limit)
+  double path = 0.0;       // m driven by the robot centre
+  double axle_path = 0.0;  // m driven by the drive axle's midpoint (turning in place: 0)
+  double closest = 1e9;    // m, robot centre to the nearest wall, over every physics step
+  double ratio = 0.0;      // path / (straight line − goal tolerance): the shortest drive
   std::vector<mb::Vec2> trajectory;
 };
 
 struct EvalOptions {
-  bool trace = false;             // one stderr line per tick: pose, features, command
-  double tolerance = 0.3;         // m, final goal
-  double pass_tolerance = 1.0;    // m, intermediate corridor waypoints
-  double time_base = 20.0;        // s, time limit = base + factor * straight / max speed
+  bool trace = false;           // one stderr line per tick: pose, features, command
+  double tolerance = 0.3;       // m, final goal
+  double pass_tolerance = 1.0;  // m, intermediate corridor waypoints
+  double time_base = 20.0;      // s, time limit = base + factor * straight / max speed
   double time_factor = 3.0;
 };
 
@@ -85,6 +86,8 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
   std::size_t next = 0;
   std::vector<float> ranges;
   mb::Pose2D last = sim.truePose();
+  const mb::Vec2 axle(sim_config.robot.wheel_x, 0.0);
+  mb::Vec2 last_axle = mb::toParent(last, axle);
   r.trajectory.push_back(last.position());
   for (std::int64_t tick = 0; sim.simTime() < limit; ++tick) {
     const std::int64_t utime = sim.utime();
@@ -93,17 +96,18 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
     loop.onPose({utime, pose, twist.linear, twist.angular});
     // Corridor waypoints: the next one once this one is passed closely enough.
     const bool final_leg = next + 1 == scenario.waypoints.size();
-    if (!final_leg && (pose.position() - scenario.waypoints[next]).norm() < options.pass_tolerance) ++next;
+    if (!final_leg && (pose.position() - scenario.waypoints[next]).norm() < options.pass_tolerance)
+      ++next;
     ctl::Goal goal;
     goal.utime = utime;
     goal.kind = ctl::GoalKind::kWaypoint;
     goal.position = scenario.waypoints[next];
-    goal.tolerance = next + 1 == scenario.waypoints.size() ? options.tolerance : options.pass_tolerance;
+    goal.tolerance =
+        next + 1 == scenario.waypoints.size() ? options.tolerance : options.pass_tolerance;
     loop.onGoal(goal);
     if (tick % lidar_every == 0) {
       sim.scan(&ranges);
-      const ctl::DriveOutput out =
-          loop.onScan(toScan(sim_config.lidar, ranges, utime, tick));
+      const ctl::DriveOutput out = loop.onScan(toScan(sim_config.lidar, ranges, utime, tick));
       if (options.trace && out.step) {
         const auto& f = out.step->scan;
         const auto& g = out.step->goal;
@@ -124,6 +128,9 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
       sim.step();
       const mb::Pose2D now = sim.truePose();
       r.path += std::hypot(now.x - last.x, now.y - last.y);
+      const mb::Vec2 now_axle = mb::toParent(now, axle);
+      r.axle_path += (now_axle - last_axle).norm();
+      last_axle = now_axle;
       r.closest = std::min(r.closest, walls.at(now.position()));
       last = now;
     }
@@ -131,6 +138,9 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
   }
   r.time = sim.simTime();
   r.collisions = sim.wallCollisions();
+  // The ratio uses the axle midpoint: a differential drive turning in place rotates about
+  // it, so the chassis centre (wheel_x behind it) sweeps an arc that is no detour.
+  r.ratio = r.axle_path / std::max(0.1, scenario.straight - options.tolerance);
   return r;
 }
 
@@ -154,7 +164,7 @@ struct Summary {
     ++reached;
     time_sum += r.time;
     if (r.scenario->line_of_sight) {
-      const double ratio = r.path / r.scenario->straight;
+      const double ratio = r.ratio;
       ++los_runs;
       ratio_sum += ratio;
       ratio_max = std::max(ratio_max, ratio);
@@ -188,16 +198,17 @@ void writeCsv(const std::string& path, const std::vector<RunResult>& results) {
   std::ofstream out(path);
   if (!out) throw mb::InputError(path, "", "cannot write the CSV");
   out << "kind,index,room_from,room_to,start_x,start_y,start_theta,goal_x,goal_y,waypoints,"
-         "line_of_sight,straight_m,reached,collisions,time_s,path_m,path_ratio,closest_m\n";
+         "line_of_sight,straight_m,reached,collisions,time_s,path_m,axle_path_m,path_ratio,closest_"
+         "m\n";
   for (const auto& r : results) {
     const auto& s = *r.scenario;
     out << s.kind << ',' << s.index << ',' << s.room_from << ',' << s.room_to << ','
         << fixed(s.start.x, 3) << ',' << fixed(s.start.y, 3) << ',' << fixed(s.start.theta, 3)
-        << ',' << fixed(s.waypoints.back().x(), 3) << ',' << fixed(s.waypoints.back().y(), 3)
-        << ',' << s.waypoints.size() << ',' << (s.line_of_sight ? 1 : 0) << ','
-        << fixed(s.straight, 3) << ',' << (r.reached ? 1 : 0) << ',' << r.collisions << ','
-        << fixed(r.time, 2) << ',' << fixed(r.path, 3) << ',' << fixed(r.path / s.straight, 3)
-        << ',' << fixed(r.closest, 3) << '\n';
+        << ',' << fixed(s.waypoints.back().x(), 3) << ',' << fixed(s.waypoints.back().y(), 3) << ','
+        << s.waypoints.size() << ',' << (s.line_of_sight ? 1 : 0) << ',' << fixed(s.straight, 3)
+        << ',' << (r.reached ? 1 : 0) << ',' << r.collisions << ',' << fixed(r.time, 2) << ','
+        << fixed(r.path, 3) << ',' << fixed(r.axle_path, 3) << ',' << fixed(r.ratio, 3) << ','
+        << fixed(r.closest, 3) << '\n';
   }
 }
 
@@ -207,8 +218,8 @@ void writePicture(const std::string& path, const mb::World& world,
   const std::map<std::string, cv::Scalar> colours = {
       {"room", {200, 90, 0}}, {"doorway", {0, 140, 0}}, {"corridor", {160, 0, 160}}};
   for (const auto& r : results) {
-    const cv::Scalar colour = r.reached && r.collisions == 0 ? colours.at(r.scenario->kind)
-                                                             : cv::Scalar(0, 0, 255);
+    const cv::Scalar colour =
+        r.reached && r.collisions == 0 ? colours.at(r.scenario->kind) : cv::Scalar(0, 0, 255);
     for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
       cv::line(picture, mb::pictureAt(world, picture, r.trajectory[i - 1]),
                mb::pictureAt(world, picture, r.trajectory[i]), colour, 2, cv::LINE_AA);
@@ -217,7 +228,8 @@ void writePicture(const std::string& path, const mb::World& world,
     cv::drawMarker(picture, mb::pictureAt(world, picture, r.scenario->waypoints.back()), colour,
                    cv::MARKER_CROSS, 9, 2);
   }
-  cv::putText(picture, "blue: room goals, green: doorways, purple: corridor, red: failed or collided",
+  cv::putText(picture,
+              "blue: room goals, green: doorways, purple: corridor, red: failed or collided",
               {10, picture.rows - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
   if (!cv::imwrite(path, picture)) throw mb::InputError(path, "", "cannot write the PNG");
 }
@@ -247,21 +259,23 @@ int main(int argc, char** argv) {
   app.add_option("--sim-config", sim_config_path, "simulator YAML (default: sim defaults)");
   app.add_option("--config", control_config_path, "controller YAML (control/control.yaml format)");
   app.add_option("--room-goals", room_goals, "random goals inside rooms (default 100)");
-  app.add_option("--corridor", corridor_label, "room label of the corridor, 0 for none (default 1)");
+  app.add_option("--corridor", corridor_label,
+                 "room label of the corridor, 0 for none (default 1)");
   app.add_flag("!--no-doorways", doorways, "skip the doorway passages");
   app.add_option("--seed", seed, "seed for scenarios and the simulator (default 1)");
   app.add_option("--csv", csv_path, "write one row per run here");
   app.add_option("--png", png_path, "write the trajectories here");
-  app.add_option("--trace", trace, "KIND:INDEX, e.g. room:58: run only that scenario, one line per tick");
+  app.add_option("--trace", trace,
+                 "KIND:INDEX, e.g. room:58: run only that scenario, one line per tick");
   app.add_flag("--json", json, "print one JSON object per metric line instead of the table");
   return mb::runMain(kName, app, argc, argv, [&] {
     const mb::World world = mb::loadWorld(world_path);
     mb::sim::SimConfig sim_config =
         sim_config_path.empty() ? mb::sim::SimConfig{} : mb::sim::loadSimConfig(sim_config_path);
     sim_config.camera_enabled = false;  // the controller does not look
-    const ctl::ControlConfig control =
-        control_config_path.empty() ? ctl::defaultControlConfig()
-                                    : ctl::loadControlConfig(control_config_path);
+    const ctl::ControlConfig control = control_config_path.empty()
+                                           ? ctl::defaultControlConfig()
+                                           : ctl::loadControlConfig(control_config_path);
     ctl::FuzzyController controller(control.controller);
     const ctl::WallDistance walls(world);
 
