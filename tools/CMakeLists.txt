@@ -13,3 +13,17 @@ if(TARGET marblebot_sim)
     SOURCES smoke_drive.cc
     DEPS marblebot_sim marblebot_lcm_node PkgConfig::YAMLCPP CLI11::CLI11)
 endif()
+
+# control: the controller-step benchmark and the membership-function / surface plotter.
+marblebot_executable(marblebot-bench-control
+  SOURCES bench_control.cc
+  DEPS marblebot_control benchmark::benchmark)
+marblebot_executable(marblebot-fuzzy-plot
+  SOURCES fuzzy_plot.cc
+  DEPS marblebot_control PkgConfig::FUZZYLITE CLI11::CLI11)
+# The in-process evaluation needs the simulator library (marblebot_sim with its sensors).
+if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors)
+  marblebot_executable(marblebot-control-eval
+    SOURCES control_eval.cc
+    DEPS marblebot_control marblebot_sim PkgConfig::OPENCV nlohmann_json::nlohmann_json CLI11::CLI11)
+endif()
