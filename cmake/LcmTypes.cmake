@@ -41,5 +41,10 @@ function(marblebot_lcmtypes)
   # SYSTEM: generated code is not ours to warn about.
   target_include_directories(marblebot_lcmtypes SYSTEM INTERFACE ${cpp_dir})
   target_link_libraries(marblebot_lcmtypes INTERFACE PkgConfig::LCM)
+  # LCM 1.3.1's lcm_coretypes.h encodes and decodes doubles through int64_t pointers, a
+  # strict-aliasing violation: at -O2 GCC then keeps a value-initialised field's 0 after
+  # decode (seen: pose2d_t p{}; p.decode(...) left p.x == 0). Every user of the types
+  # compiles without that assumption.
+  target_compile_options(marblebot_lcmtypes INTERFACE -fno-strict-aliasing)
   add_library(marblebot::lcmtypes ALIAS marblebot_lcmtypes)
 endfunction()

@@ -27,3 +27,13 @@ if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors)
     SOURCES control_eval.cc
     DEPS marblebot_control marblebot_sim PkgConfig::OPENCV nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()
+
+# A fixed waypoint tour on GOAL: the planner's stand-in for the demo.
+marblebot_executable(marblebot-goal-tour
+  SOURCES goal_tour.cc
+  DEPS marblebot_lcm_node CLI11::CLI11)
+
+# A picture of a recorded run: path and collected marbles over the world.
+marblebot_executable(marblebot-run-picture
+  SOURCES run_picture.cc
+  DEPS marblebot_common marblebot::lcmtypes PkgConfig::OPENCV CLI11::CLI11)

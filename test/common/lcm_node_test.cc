@@ -71,3 +71,16 @@ TEST(LcmNode, UnopenableUrlSaysWhy) {
 
 }  // namespace
 }  // namespace marblebot
+
+namespace marblebot {
+namespace {
+
+// In-process runs use memq://; an idle bus must time out quietly, not fail.
+TEST(LcmNode, IdleMemqBusTimesOut) {
+  LcmNode node("test-node", "memq://");
+  node.subscribe<drive_command_t>("DRIVE", [](const drive_command_t&) {});
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(node.spinOnce(5));
+}
+
+}  // namespace
+}  // namespace marblebot

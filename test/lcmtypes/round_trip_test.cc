@@ -261,6 +261,17 @@ TYPED_TEST(RoundTrip, RejectsATruncatedMessage) {
   EXPECT_LT(msg.decode(bytes.data(), 0, static_cast<int>(bytes.size()) - 1), 0);
 }
 
+// LCM 1.3.1 decodes doubles through int64_t pointers; without -fno-strict-aliasing
+// (set on marblebot::lcmtypes) GCC at -O2 keeps the zero of a value-initialised field.
+TEST(MessageSet, DoublesDecodeIntoValueInitialisedMessages) {
+  const std::vector<uint8_t> bytes = encode(sample(pose2d_t{}));
+  pose2d_t got{};
+  ASSERT_GT(got.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0);
+  EXPECT_EQ(got.x, 1.5);
+  EXPECT_EQ(got.y, -2.5);
+  EXPECT_EQ(got.theta, 0.3);
+}
+
 TEST(MessageSet, EveryLcmFileIsCovered) {
   // Top-level types above plus the three that travel inside lists.
   const std::set<std::string> covered = {
