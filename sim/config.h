@@ -52,6 +52,12 @@ struct DriveConfig {
   double reject_linear = 100.0;   // |v| beyond this is absurd: rejected, not clamped
   double reject_angular = 100.0;  // rad/s
   double deadman = 0.5;           // s of simulation time without a command => stop
+  // The robot's motion controller ramps (v, w) towards the command at these rates, like
+  // the Pioneer's firmware. Without it a reversal at full speed braked at the tyres' grip
+  // (about 6 m/s²) and pitched the chassis up to 48°: with the centre of mass 0.1 m
+  // behind the axle and 0.16 m up, it tips forward beyond 9.81 * 0.1 / 0.16 = 6.1 m/s².
+  double max_linear_accel = 2.0;   // m/s²
+  double max_angular_accel = 6.0;  // rad/s²
 };
 
 struct OdometryConfig {

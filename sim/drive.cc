@@ -19,6 +19,13 @@ WheelSpeeds wheelSpeeds(const DriveCommand& c, const RobotConfig& robot) {
           (c.linear + c.angular * half_track) / robot.wheel_radius};
 }
 
+DriveCommand rampTowards(const DriveCommand& current, const DriveCommand& target,
+                         const DriveConfig& limits, double dt) {
+  const double dv = limits.max_linear_accel * dt, dw = limits.max_angular_accel * dt;
+  return {current.linear + std::clamp(target.linear - current.linear, -dv, dv),
+          current.angular + std::clamp(target.angular - current.angular, -dw, dw)};
+}
+
 bool DriveState::submit(const DriveCommand& command, double sim_time) {
   const auto valid = validateDrive(command, limits_);
   if (!valid) {

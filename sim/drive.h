@@ -25,6 +25,10 @@ struct WheelSpeeds {
 // v_left = v - w b/2, v_right = v + w b/2 with b the track, divided by the wheel radius.
 WheelSpeeds wheelSpeeds(const DriveCommand& command, const RobotConfig& robot);
 
+// (v, w) moved towards `target` by at most the acceleration limits times dt.
+DriveCommand rampTowards(const DriveCommand& current, const DriveCommand& target,
+                         const DriveConfig& limits, double dt);
+
 // The command in force: the last accepted one until it is older than the deadman period
 // of simulation time, then a stop.
 class DriveState {

@@ -34,6 +34,8 @@ drive:
   reject_linear: 100.0     # beyond this a command is absurd: rejected and counted
   reject_angular: 100.0
   deadman: 0.5             # s of simulation time
+  max_linear_accel: 2.0    # m/s², the motion controller's ramp (keeps the robot upright)
+  max_angular_accel: 6.0   # rad/s²
 odometry:
   slip_sigma: 0.01         # per-step multiplicative wheel-speed noise
   left_scale: 1.0          # systematic wheel scale errors

@@ -44,6 +44,7 @@ void Simulator::rebuild(const std::vector<SceneMarble>& spawned) {
   odometry_ = std::make_unique<WheelOdometry>(config_.robot, config_.odometry, world_.robot_start,
                                               streamSeed(seed_, kOdometryStream));
   drive_.reset();
+  profiled_ = {};
   lidar_noise_.seed(streamSeed(seed_, kLidarStream));
   tick_ = 0;
   steps_ = 0;
@@ -56,7 +57,8 @@ std::int64_t Simulator::utime() const { return std::llround(simTime() * 1e6); }
 bool Simulator::command(const DriveCommand& command) { return drive_.submit(command, simTime()); }
 
 void Simulator::step() {
-  const WheelSpeeds speeds = wheelSpeeds(drive_.active(simTime()), config_.robot);
+  profiled_ = rampTowards(profiled_, drive_.active(simTime()), config_.drive, config_.physics.step);
+  const WheelSpeeds speeds = wheelSpeeds(profiled_, config_.robot);
   physics_->setWheelSpeeds(speeds.left, speeds.right);
   const Pose2D before = physics_->pose();
   const StepContacts contacts = physics_->step();

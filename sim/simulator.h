@@ -79,7 +79,10 @@ class Simulator {
   std::int64_t wallCollisions() const { return collisions_; }
   long rejectedCommands() const { return drive_.rejected(); }
   double distanceDriven() const { return distance_; }
+  // The command in force (after validation, clamping and the deadman) ...
   DriveCommand activeCommand() const { return drive_.active(simTime()); }
+  // ... and what the wheels follow: it, ramped at the acceleration limits.
+  DriveCommand profiledCommand() const { return profiled_; }
 
   std::uint64_t seed() const { return seed_; }
   const World& world() const { return world_; }
@@ -104,6 +107,7 @@ class Simulator {
   std::unique_ptr<Physics> physics_;
   std::unique_ptr<WheelOdometry> odometry_;
   DriveState drive_;
+  DriveCommand profiled_;  // the ramped command the wheels follow
   std::mt19937_64 lidar_noise_;
   std::vector<MarbleState> marbles_;
   std::vector<MarbleEvent> events_;

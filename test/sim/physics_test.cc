@@ -74,8 +74,8 @@ TEST_F(PhysicsTest, QuarterTurnAtOneRadianPerSecond) {
 TEST_F(PhysicsTest, DeadmanStopsTheRobot) {
   Simulator sim(openWorld(), quietConfig(), 1);
   sim.command({1.0, 0.0});                   // once, never refreshed
-  for (int i = 0; i < 100; ++i) sim.step();  // 0.4 s
-  EXPECT_GT(sim.trueTwist().linear, 0.8);
+  for (int i = 0; i < 100; ++i) sim.step();  // 0.4 s, ramping up at 2 m/s²
+  EXPECT_GT(sim.trueTwist().linear, 0.7);
   for (int i = 0; i < 250; ++i) sim.step();  // to 1.4 s
   EXPECT_NEAR(sim.trueTwist().linear, 0.0, 0.01);
   const double x = sim.truePose().x;
@@ -115,10 +115,11 @@ TEST_F(PhysicsTest, TouchingAMarbleCollectsIt) {
   EXPECT_TRUE(e.collected);
   EXPECT_EQ(e.remaining, 1);
   EXPECT_EQ(e.total, 2);
-  // The chassis front (0.2225 m ahead of the centre) meets the sphere near x = 2.5 after
-  // a short start-up: a little over 2.3 s.
-  EXPECT_GT(e.utime, 2'100'000);
-  EXPECT_LT(e.utime, 2'600'000);
+  // The chassis' top front edge (0.2225 m ahead, 0.245 m up) meets the sphere where its
+  // section is 0.43 m wide, at a centre x of 2.35 m: after the 0.5 s ramp (0.25 m of lag)
+  // about 2.6 s.
+  EXPECT_GT(e.utime, 2'400'000);
+  EXPECT_LT(e.utime, 2'800'000);
   EXPECT_EQ(sim.marblesRemaining(), 1);
   ASSERT_EQ(sim.scene().marbles.size(), 1u);
   EXPECT_EQ(sim.scene().marbles[0].id, 1);
@@ -130,6 +131,28 @@ TEST_F(PhysicsTest, TouchingAMarbleCollectsIt) {
   EXPECT_GT(sim.truePose().x, 4.0);
   EXPECT_NEAR(sim.truePose().y, 0.0, 0.02);
   EXPECT_TRUE(sim.takeEvents().empty());
+}
+
+TEST_F(PhysicsTest, StaysUprightThroughFullSpeedReversals) {
+  Simulator sim(openWorld(), quietConfig(), 1);
+  double max_tilt = 0.0;
+  for (int tick = 0; tick < 300; ++tick) {
+    const double v = (tick / 20) % 2 ? 1.2 : -1.2, w = (tick / 7) % 2 ? 2.0 : -2.0;
+    sim.command({v, w});
+    sim.advanceTick();
+    max_tilt = std::max(max_tilt, sim.physics().tilt());
+  }
+  EXPECT_LT(max_tilt, 0.1);  // rad; without the ramp it reached 0.84
+}
+
+TEST_F(PhysicsTest, RampsAtTheAccelerationLimit) {
+  Simulator sim(openWorld(), quietConfig(), 1);
+  for (int i = 0; i < 50; ++i) {  // 0.2 s at 2 m/s² => 0.4 m/s
+    sim.command({1.0, 0.0});
+    sim.step();
+  }
+  EXPECT_NEAR(sim.profiledCommand().linear, 0.4, 1e-9);
+  EXPECT_NEAR(sim.trueTwist().linear, 0.4, 0.02);
 }
 
 TEST_F(PhysicsTest, DrivingIntoAWallIsOneCollision) {
