@@ -125,7 +125,8 @@ int main(int argc, char** argv) {
   app.add_option("--turn-rate", settings.speeds.angular, "rad/s for turns")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--config", config, "YAML with script, speed, turn_rate (command-line flags override it)");
+  app.add_option("--config", config,
+                 "YAML with script, speed, turn_rate (command-line flags override it)");
   app.add_option("--name", name, "node name in HEARTBEAT")->capture_default_str();
   app.add_flag("--quit-sim", quit_sim, "send SIM_CONTROL quit once the script is done");
   app.add_option("--idle-exit", idle_exit,
