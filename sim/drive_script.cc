@@ -1,5 +1,6 @@
 #include "sim/drive_script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -80,6 +81,23 @@ DriveCommand scriptCommandAt(const std::vector<DriveSegment>& segments, double e
     start += seg.duration;
   }
   return {};
+}
+
+DriveCommand scriptCommandOver(const std::vector<DriveSegment>& segments, double start,
+                               double period) {
+  if (!(period > 0)) return scriptCommandAt(segments, start);
+  const double end = start + period;
+  DriveCommand mean;
+  double t = 0.0;
+  for (const auto& seg : segments) {
+    const double overlap = std::min(end, t + seg.duration) - std::max(start, t);
+    if (overlap > 0) {
+      mean.linear += seg.command.linear * overlap / period;
+      mean.angular += seg.command.angular * overlap / period;
+    }
+    t += seg.duration;
+  }
+  return mean;
 }
 
 double scriptDuration(const std::vector<DriveSegment>& segments) {

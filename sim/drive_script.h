@@ -33,4 +33,10 @@ std::vector<DriveSegment> parseDriveScript(const std::string& script, const Scri
 DriveCommand scriptCommandAt(const std::vector<DriveSegment>& segments, double elapsed);
 double scriptDuration(const std::vector<DriveSegment>& segments);
 
+// The script's mean command over [start, start + period): what to hold for one control
+// period so that the distances and angles come out right although segments do not end
+// on tick boundaries (a 90° turn at 0.5 rad/s lasts 3.14 s, not 3.1 or 3.2).
+DriveCommand scriptCommandOver(const std::vector<DriveSegment>& segments, double start,
+                               double period);
+
 }  // namespace marblebot::sim

@@ -306,7 +306,7 @@ class SimNode {
         {"reason", reason},
         {"marbles_collected", sim_.marblesTotal() - sim_.marblesRemaining()},
         {"marbles_total", sim_.marblesTotal()},
-        {"sim_time", 1e-6 * static_cast<double>(sim_.utime())},
+        {"sim_time", static_cast<double>(sim_.utime()) / 1e6},
         {"ticks", sim_.tick()},
         {"distance", sim_.distanceDriven()},
         {"collisions", sim_.wallCollisions()},

@@ -56,7 +56,7 @@ void readConfig(const std::string& path, Settings* s) {
 }
 
 int run(const Settings& settings, const std::string& name, const std::string& url, bool quit_sim,
-        double idle_exit) {
+        double idle_exit, double period) {
   const auto segments = sim::parseDriveScript(settings.script, settings.speeds);
   const double duration = sim::scriptDuration(segments);
   LcmNode node(name, url);
@@ -72,7 +72,8 @@ int run(const Settings& settings, const std::string& name, const std::string& ur
     }
     last_utime = scan.utime;
     const double elapsed = 1e-6 * static_cast<double>(scan.utime - start_utime);
-    const sim::DriveCommand c = sim::scriptCommandAt(segments, elapsed);
+    // Held for one tick: the script's mean over it, so turns end at the right angle.
+    const sim::DriveCommand c = sim::scriptCommandOver(segments, elapsed, period);
     drive_command_t drive;
     drive.utime = scan.utime;
     drive.tick = scan.tick;
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
   std::string config, url, name = "marblebot-smoke-drive";
   bool quit_sim = false;
   double idle_exit = 10.0;
+  double period = 0.1;
   CLI::App app{
       "marblebot-smoke-drive: answers every SCAN with a DRIVE from a script played on "
       "simulation time (a lockstep peer: run marblebot-sim --expect marblebot-smoke-drive). "
@@ -132,6 +134,11 @@ int main(int argc, char** argv) {
   app.add_option("--idle-exit", idle_exit,
                  "exit 1 after this many wall seconds without SCAN once scans came (0: never)")
       ->capture_default_str();
+  app.add_option("--period", period,
+                 "s of simulation time one DRIVE is held (the sim's tick); each DRIVE is the "
+                 "script's mean over it")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   marblebot::addLcmUrlOption(app, url);
   return marblebot::runMain("marblebot-smoke-drive", app, argc, argv, [&] {
     if (!config.empty()) {
@@ -141,6 +148,6 @@ int main(int argc, char** argv) {
       if (app.count("--speed") == 0) settings.speeds.linear = from_file.speeds.linear;
       if (app.count("--turn-rate") == 0) settings.speeds.angular = from_file.speeds.angular;
     }
-    return run(settings, name, marblebot::resolveLcmUrl(url), quit_sim, idle_exit);
+    return run(settings, name, marblebot::resolveLcmUrl(url), quit_sim, idle_exit, period);
   });
 }

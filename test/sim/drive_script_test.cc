@@ -41,6 +41,20 @@ TEST(DriveScriptTest, PlaysBackOnTime) {
   EXPECT_DOUBLE_EQ(scriptCommandAt(s, 99.0).linear, 0.0);
 }
 
+TEST(DriveScriptTest, MeanOverATickKeepsTheAngle) {
+  const auto s = parseDriveScript("left 90 deg, forward 1 s", {1.0, 0.5});  // 3.1416 s turn
+  double angle = 0.0, distance = 0.0;
+  for (int tick = 0; tick < 60; ++tick) {
+    const DriveCommand c = scriptCommandOver(s, 0.1 * tick, 0.1);
+    angle += 0.1 * c.angular;
+    distance += 0.1 * c.linear;
+  }
+  EXPECT_NEAR(angle, 0.5 * std::numbers::pi, 1e-12);
+  EXPECT_NEAR(distance, 1.0, 1e-12);
+  // A tick inside one segment is that segment's command.
+  EXPECT_DOUBLE_EQ(scriptCommandOver(s, 1.0, 0.1).angular, 0.5);
+}
+
 TEST(DriveScriptTest, BadScriptsAreInputErrors) {
   for (const char* bad : {"", "fly 2 s", "forward", "forward 2", "forward 2 km", "turn 90 s",
                           "forward 2 s 3", "wait -1 s", "forward nan s"}) {
