@@ -24,4 +24,8 @@ if(TARGET marblebot-sim AND TARGET marblebot-smoke-drive)
   marblebot_integration_test(integration.sim_control TIMEOUT 60 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/sim_control.sh ${CMAKE_BINARY_DIR}/bin
     $<TARGET_FILE:sim_control_probe> ${SIM_TEST_WORLD})
+
+  # --expect a node that never comes: after timing.expect_timeout, one line naming it, exit 1.
+  marblebot_integration_test(integration.sim_expect_timeout TIMEOUT 30 COMMAND
+    ${CMAKE_CURRENT_SOURCE_DIR}/sim_expect_timeout.sh ${CMAKE_BINARY_DIR}/bin ${SIM_TEST_WORLD})
 endif()
