@@ -3,9 +3,6 @@
 # and absurd commands, counts them, and still quits cleanly (exit 0) when told to.
 # Usage: sim_garbage.sh BIN_DIR GARBAGE_TOOL WORLD
 set -euo pipefail
-# A camera frame (230 KB) is larger than the kernel's default socket buffer (208 KB):
-# ask LCM for a 4 MB receive buffer, or whole frames are lost between reads.
-export LCM_DEFAULT_URL="${LCM_DEFAULT_URL:-udpm://239.255.76.67:7667?ttl=0}&recv_buf_size=4194304"
 bin="$1"; garbage="$2"; world="$3"
 "$bin/marblebot-sim" --world "$world" --mode realtime --max-sim-time 60 > /tmp/sim_garbage.$$.json & sim=$!
 status=0

@@ -4,9 +4,6 @@
 # message (MARBLE_EVENT sequence, final POSE_TRUTH, every scan and frame).
 # Usage: sim_lockstep_determinism.sh BIN_DIR RECORDER WORLD OUT_DIR
 set -euo pipefail
-# A camera frame (230 KB) is larger than the kernel's default socket buffer (208 KB):
-# ask LCM for a 4 MB receive buffer, or whole frames are lost between reads.
-export LCM_DEFAULT_URL="${LCM_DEFAULT_URL:-udpm://239.255.76.67:7667?ttl=0}&recv_buf_size=4194304"
 bin="$1"; recorder="$2"; world="$3"; out="$4"
 mkdir -p "$out"
 run() {
