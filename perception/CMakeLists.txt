@@ -1,1 +1,8 @@
-# perception: see ../DESIGN notes in docs/architecture.md; built by its issue.
+# perception: lidar lines and marbles, camera marbles, fusion and the occupancy map
+# (plain C++ in marblebot_perception), the node marblebot-perception, its evaluation and
+# benchmarks.
+marblebot_library(marblebot_perception
+  SOURCES scan_points.cc line_fit.cc line_extraction.cc incremental_lines.cc
+          split_and_merge.cc circle_fit.cc lidar_marbles.cc camera_marbles.cc
+          marble_fusion.cc occupancy_map.cc
+  DEPS marblebot_common PkgConfig::EIGEN3 PkgConfig::OPENCV)

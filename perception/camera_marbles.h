@@ -1,0 +1,73 @@
+// Marbles in a camera frame (OpenCV). Blue pixels are segmented in HSV; each external
+// contour of the mask is a blob of one or more marbles. The outline of a sphere seen by a
+// pinhole camera is a cone of rays around the direction of its centre, so the contour
+// pixels are turned into unit rays and cones are fitted to them: three rays fix a cone
+// (a plane n·d = cos β), hypotheses from contour triples are scored by inliers, the best
+// is refined by least squares, its inliers removed, and the search repeats, so two
+// overlapping marbles give two cones. Contour pixels on the image border are left out
+// (they are the border, not the marble), and points on straight occluding edges (a wall
+// in front) are outliers to every cone. Off-axis marbles project to ellipses; the cone
+// model is exact for them, a circle fit in pixels is not.
+//
+// Range from the cone's half-angle β and the known radius: D = R / sin β. The centre's
+// height above the camera must agree with a sphere resting on the floor, which rejects
+// spurious fits.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/geometry.h"
+
+namespace marblebot::perception {
+
+// A frame as image_t carries it, without the LCM.
+struct CameraFrame {
+  int width = 0;
+  int height = 0;
+  int row_stride = 0;  // bytes
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
+  double mount_x = 0.2;               // m, robot frame
+  double mount_height = 0.35;         // m above the floor
+  const std::uint8_t* rgb = nullptr;  // RGB8, row_stride × height bytes
+};
+
+struct CameraMarbleConfig {
+  double sphere_radius = 0.5;  // m
+  // HSV (OpenCV: H 0..180, S, V 0..255) of the marble blue (RGB 0, 0, 204 → H 120).
+  int hue_min = 100, hue_max = 140, sat_min = 120, val_min = 25;
+  int min_blob_area = 12;       // px
+  double inlier_px = 1.2;       // contour-to-cone tolerance, px
+  double edge_offset_px = 0.5;  // contour pixels lie inside the true edge by about this
+  int min_inliers = 8;
+  double min_support = 0.18;       // inliers / expected outline pixels
+  double min_coverage = 0.3;       // blue fraction of the fitted disc inside the image
+  double height_tolerance = 0.06;  // m, + 4 % of the distance
+  double max_distance = 30.0;      // m
+  int max_per_blob = 6;
+};
+
+struct CameraMarble {
+  Vec2 robot;                                // centre, robot frame
+  Vec2 world;                                // centre, world frame
+  double range = 0.0;                        // from the robot centre, m
+  double bearing = 0.0;                      // from the robot heading, rad
+  double distance = 0.0;                     // from the camera to the sphere centre, m
+  double u = 0.0, v = 0.0, radius_px = 0.0;  // the fitted outline, approximately, for pictures
+  int inliers = 0;
+  bool touches_border = false;
+};
+
+// Detects marbles; `robot` places them in the world. Reuses internal buffers when the
+// same detector object is called repeatedly.
+class CameraMarbleDetector {
+ public:
+  explicit CameraMarbleDetector(CameraMarbleConfig config = {}) : config_(config) {}
+  std::vector<CameraMarble> detect(const CameraFrame& frame, const Pose2D& robot);
+  const CameraMarbleConfig& config() const { return config_; }
+
+ private:
+  CameraMarbleConfig config_;
+};
+
+}  // namespace marblebot::perception

@@ -1,0 +1,164 @@
+#include "perception/lidar_marbles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "perception/line_fit.h"
+
+namespace marblebot::perception {
+namespace {
+
+struct Candidate {
+  std::size_t segment = 0;
+  std::size_t begin = 0;  // window [begin, end) of the segment
+  std::size_t end = 0;
+  Circle fixed;  // centre from the fixed-radius fit
+  double free_radius = 0.0;
+};
+
+// SSE of the best two-line model (split at the point farthest from the chord), per
+// degree of freedom; +inf when the window is too short to tell.
+double twoLineSigma2(std::span<const Vec2> points) {
+  const std::size_t n = points.size();
+  if (n < 5) return std::numeric_limits<double>::infinity();
+  const Vec2 a = points.front(), dir = (points.back() - a).normalized();
+  std::size_t k = 1;
+  double best = -1.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 d = points[i] - a;
+    const double dist = std::abs(dir.x() * d.y() - dir.y() * d.x());
+    if (dist > best) best = dist, k = i;
+  }
+  auto sse = [](std::span<const Vec2> part) {
+    if (part.size() < 3) return 0.0;
+    const Line line = fitLine(part);
+    return line.rms * line.rms * static_cast<double>(part.size());
+  };
+  // The corner point may belong to either line: take the better split.
+  const double with_first = sse(points.subspan(0, k + 1)) + sse(points.subspan(k + 1));
+  const double with_second = sse(points.subspan(0, k)) + sse(points.subspan(k));
+  return std::min(with_first, with_second) / static_cast<double>(n - 4);
+}
+
+double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
+  const Vec2 a = points.front() - centre, b = points.back() - centre;
+  return std::abs(angleDiff(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x())));
+}
+
+// Fits one window and applies every acceptance test; nullopt when it is no marble arc.
+std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sensor,
+                                   const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const auto kasa = fitCircleKasa(points);
+  if (!kasa) return std::nullopt;
+  if (std::abs(kasa->radius - section) > 2.0 * config.radius_tolerance * section) {
+    return std::nullopt;  // far off: not worth refining
+  }
+  const Circle free = refineCircle(points, *kasa);
+  if (std::abs(free.radius - section) > config.radius_tolerance * section) return std::nullopt;
+  const Circle fixed = refineCircle(points, free, section);
+  if (fixed.rms > config.allowedRms()) return std::nullopt;
+  // Curvature towards the sensor: the centre lies beyond the nearest arc point.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : points) nearest = std::min(nearest, (p - sensor).norm());
+  if ((fixed.centre - sensor).norm() - nearest < 0.5 * section) return std::nullopt;
+  if (arcSpan(points, fixed.centre) < config.min_span) return std::nullopt;
+  // A circle must explain the points much better than one straight line (same number of
+  // parameters: a noisy piece of wall fits a 0.49 m circle nearly as well as a line) and
+  // better than a corner of two lines (per degree of freedom).
+  const double n = static_cast<double>(points.size());
+  const Line line = fitLine(points);
+  if (fixed.rms > config.max_line_ratio * line.rms) return std::nullopt;
+  if (line.rms < config.min_line_sigmas * config.noise_sigma) return std::nullopt;
+  const double circle_sigma2 = fixed.rms * fixed.rms * n / (n - 2.0);
+  if (circle_sigma2 > twoLineSigma2(points)) return std::nullopt;
+  Candidate c;
+  c.fixed = fixed;
+  c.free_radius = free.radius;
+  return c;
+}
+
+}  // namespace
+
+double LidarMarbleConfig::sectionRadius() const {
+  const double dz = beam_height - sphere_radius;
+  return std::sqrt(std::max(0.0, sphere_radius * sphere_radius - dz * dz));
+}
+
+std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
+                                            const Vec2& sensor_in_robot, const Pose2D& robot,
+                                            const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const double max_chord = 2.0 * section * 1.15;
+  const std::size_t min_points = static_cast<std::size_t>(std::max(3, config.min_points));
+  std::vector<Candidate> candidates;
+  std::vector<Vec2> points;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    points.clear();
+    for (const ScanPoint& p : segments[s]) points.push_back(p.robot);
+    const std::size_t n = points.size();
+    for (std::size_t i = 0; i + min_points <= n; ++i) {
+      if ((points[i] - sensor_in_robot).norm() > config.max_range) continue;
+      std::size_t end = i + 1;
+      while (end < n && (points[end] - points[i]).norm() <= max_chord) ++end;
+      // The longest window from i that is a marble arc.
+      for (std::size_t e = end; e >= i + min_points; --e) {
+        const auto window = std::span<const Vec2>(points).subspan(i, e - i);
+        if (auto c = tryWindow(window, sensor_in_robot, config)) {
+          c->segment = s;
+          c->begin = i;
+          c->end = e;
+          candidates.push_back(*c);
+          break;
+        }
+      }
+    }
+  }
+  // Most supporting points first; a window overlapping an accepted one is the same marble.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    const auto na = a.end - a.begin, nb = b.end - b.begin;
+    return na != nb ? na > nb : a.fixed.rms < b.fixed.rms;
+  });
+  std::vector<Candidate> chosen;
+  for (const Candidate& c : candidates) {
+    const bool taken = std::any_of(chosen.begin(), chosen.end(), [&](const Candidate& o) {
+      // Two marbles side by side may share a beam or two at their contact.
+      const std::size_t lo = std::max(c.begin, o.begin), hi = std::min(c.end, o.end);
+      const bool overlap = o.segment == c.segment && hi > lo + 2;
+      return overlap || (o.fixed.centre - c.fixed.centre).norm() < section;
+    });
+    if (!taken) chosen.push_back(c);
+  }
+  std::vector<LidarMarble> marbles;
+  const double h = config.beam_height;
+  for (Candidate& c : chosen) {
+    // Refit without points that belong to a neighbour (e.g. a touching marble or wall).
+    std::vector<Vec2> own;
+    const double keep = 2.5 * std::max(config.noise_sigma, 0.005);
+    for (std::size_t i = c.begin; i < c.end; ++i) {
+      const Vec2& p = segments[c.segment][i].robot;
+      if (std::abs((p - c.fixed.centre).norm() - section) <= keep) own.push_back(p);
+    }
+    if (own.size() >= min_points && own.size() < c.end - c.begin) {
+      c.fixed = refineCircle(own, c.fixed, section);
+      c.free_radius = refineCircle(own, c.fixed).radius;
+    }
+    LidarMarble m;
+    m.robot = c.fixed.centre;
+    m.world = toParent(robot, m.robot);
+    m.range = m.robot.norm();
+    m.bearing = std::atan2(m.robot.y(), m.robot.x());
+    m.section_radius = c.free_radius;
+    // ρ² = R² − (h − R)²  ⇒  R = (ρ² + h²) / 2h.
+    m.sphere_radius = (c.free_radius * c.free_radius + h * h) / (2.0 * h);
+    m.rms = c.fixed.rms;
+    m.first_beam = segments[c.segment][c.begin].beam;
+    m.last_beam = segments[c.segment][c.end - 1].beam;
+    m.npoints = static_cast<int>(c.end - c.begin);
+    marbles.push_back(m);
+  }
+  return marbles;
+}
+
+}  // namespace marblebot::perception

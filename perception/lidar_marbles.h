@@ -1,0 +1,60 @@
+// Marbles in a lidar sweep. A marble is a sphere resting on the floor; the scan plane cuts
+// it in a circle of the section radius sqrt(R² − (h − R)²) (R = 0.5 m, h = 0.4 m ⇒ 0.49 m).
+// For every window of consecutive points inside a segment whose chord fits the section,
+// the arc is fitted (Kåsa, then Gauss–Newton with the radius held at the section radius)
+// and accepted only when
+//  - the free-radius fit agrees with the section radius,
+//  - the residual is small,
+//  - the circle bulges towards the sensor (its centre lies beyond the arc), which rejects
+//    room corners seen from inside,
+//  - a circle explains the points better than two straight lines meeting at a corner
+//    (rejects convex wall corners, door jambs and the obstacle's edges), and
+//  - a circle explains the points clearly better than a straight line, and
+//  - the arc spans enough angle around the centre (a flat piece of wall is no arc).
+// Windows are grown from each start to the longest that passes, then the best
+// non-overlapping windows win. A marble touching a wall is found because the window that
+// covers just the arc passes, whatever the wall beside it does.
+#pragma once
+
+#include <vector>
+
+#include "perception/circle_fit.h"
+#include "perception/scan_points.h"
+
+namespace marblebot::perception {
+
+struct LidarMarbleConfig {
+  double sphere_radius = 0.5;      // m
+  double beam_height = 0.4;        // m above the floor (laser_scan_t::mount_height)
+  double noise_sigma = 0.01;       // m, expected range noise
+  double radius_tolerance = 0.25;  // free-fit radius within ±25 % of the section radius
+  double rms_base = 0.012;         // m; allowed RMS = rms_base + 1.5 × noise_sigma
+  double min_span = 1.05;          // rad (60°), arc angle around the centre
+  double max_line_ratio = 0.6;     // circle RMS must be below this fraction of a line fit's
+  double min_line_sigmas = 2.5;    // ... and a line must miss the points by this many σ (RMS)
+  int min_points = 4;
+  double max_range = 10.0;  // m, from the sensor
+
+  double sectionRadius() const;
+  double allowedRms() const { return rms_base + 1.5 * noise_sigma; }
+};
+
+struct LidarMarble {
+  Vec2 robot;                   // centre, robot frame
+  Vec2 world;                   // centre, world frame
+  double range = 0.0;           // from the robot centre, m
+  double bearing = 0.0;         // from the robot heading, rad
+  double section_radius = 0.0;  // free-fit radius of the arc, m
+  double sphere_radius = 0.0;   // implied sphere radius, m
+  double rms = 0.0;
+  int first_beam = 0;  // beams of the arc (inclusive)
+  int last_beam = 0;
+  int npoints = 0;
+};
+
+// Marbles found in the segments; `robot` is the robot pose in the world.
+std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
+                                            const Vec2& sensor_in_robot, const Pose2D& robot,
+                                            const LidarMarbleConfig& config);
+
+}  // namespace marblebot::perception

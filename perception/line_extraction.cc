@@ -1,0 +1,26 @@
+#include "perception/line_extraction.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace marblebot::perception {
+
+std::vector<Vec2> robotPoints(const Segment& segment) {
+  std::vector<Vec2> points;
+  points.reserve(segment.size());
+  for (const ScanPoint& p : segment) points.push_back(p.robot);
+  return points;
+}
+
+bool acceptLine(const Line& line, const LineConfig& config) {
+  return line.npoints >= config.min_points && line.length() >= config.min_length &&
+         line.rms <= config.distanceTolerance();
+}
+
+double directionDiff(double alpha_a, double alpha_b) {
+  double d = std::abs(wrapAngle(alpha_a - alpha_b));
+  if (d > 0.5 * std::numbers::pi) d = std::numbers::pi - d;
+  return d;
+}
+
+}  // namespace marblebot::perception

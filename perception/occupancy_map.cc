@@ -1,0 +1,116 @@
+#include "perception/occupancy_map.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+namespace marblebot::perception {
+
+OccupancyMap::OccupancyMap(OccupancyConfig config)
+    : config_(config),
+      cells_(static_cast<std::size_t>(config.width) * config.height, 0.0f),
+      seen_(cells_.size(), false) {}
+
+bool OccupancyMap::cellOf(const Vec2& world, int* col, int* row) const {
+  const Vec2 rel = (world - config_.origin) / config_.resolution;
+  *col = static_cast<int>(std::floor(rel.x()));
+  *row = static_cast<int>(std::floor(rel.y()));
+  return *col >= 0 && *row >= 0 && *col < config_.width && *row < config_.height;
+}
+
+Vec2 OccupancyMap::cellCentre(int col, int row) const {
+  return config_.origin + config_.resolution * Vec2(col + 0.5, row + 0.5);
+}
+
+void OccupancyMap::update(int col, int row, double delta) {
+  if (col < 0 || row < 0 || col >= config_.width || row >= config_.height) return;
+  float& l = cells_[index(col, row)];
+  l = static_cast<float>(std::clamp(l + delta, -config_.clamp, config_.clamp));
+  seen_[index(col, row)] = true;
+}
+
+// Walks the cells from `from` to `to` (Amanatides–Woo), clearing all but the last, which
+// is marked occupied when the beam hit something there.
+void OccupancyMap::traceBeam(const Vec2& from, const Vec2& to, bool hit) {
+  const Vec2 a = (from - config_.origin) / config_.resolution;
+  const Vec2 b = (to - config_.origin) / config_.resolution;
+  int col = static_cast<int>(std::floor(a.x())), row = static_cast<int>(std::floor(a.y()));
+  const int end_col = static_cast<int>(std::floor(b.x()));
+  const int end_row = static_cast<int>(std::floor(b.y()));
+  const Vec2 d = b - a;
+  const int step_c = d.x() > 0 ? 1 : -1, step_r = d.y() > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double delta_c = d.x() != 0 ? std::abs(1.0 / d.x()) : inf;
+  const double delta_r = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
+  double t_c = d.x() != 0 ? ((step_c > 0 ? col + 1 - a.x() : a.x() - col) * delta_c) : inf;
+  double t_r = d.y() != 0 ? ((step_r > 0 ? row + 1 - a.y() : a.y() - row) * delta_r) : inf;
+  const int max_steps = std::abs(end_col - col) + std::abs(end_row - row) + 2;
+  for (int i = 0; i < max_steps && !(col == end_col && row == end_row); ++i) {
+    update(col, row, config_.miss);
+    if (t_c < t_r) {
+      col += step_c;
+      t_c += delta_c;
+    } else {
+      row += step_r;
+      t_r += delta_r;
+    }
+  }
+  update(end_col, end_row, hit ? config_.hit : config_.miss);
+}
+
+void OccupancyMap::integrate(const Scan& scan, const Pose2D& robot, const std::vector<bool>& skip) {
+  const Vec2 sensor = toParent(robot, scan.mount);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    if (!skip.empty() && skip[i]) continue;
+    double range = scan.ranges[i];
+    if (std::isnan(range)) continue;
+    const bool hit = std::isfinite(range) && range <= scan.range_max;
+    if (!hit) range = scan.range_max;
+    if (range < scan.range_min) continue;
+    const double angle = robot.theta + scan.angle_min + scan.angle_increment * double(i);
+    const Vec2 end = sensor + range * Vec2(std::cos(angle), std::sin(angle));
+    traceBeam(sensor, end, hit);
+  }
+}
+
+int OccupancyMap::classify(int col, int row) const {
+  if (!known(col, row)) return -1;
+  const double p = 1.0 - 1.0 / (1.0 + std::exp(logOdds(col, row)));
+  if (p > config_.occupied_thresh) return 1;
+  if (p < config_.free_thresh) return 0;
+  return -1;
+}
+
+std::vector<std::int8_t> OccupancyMap::toPercent() const {
+  std::vector<std::int8_t> out(cells_.size(), -1);
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    if (!seen_[i]) continue;
+    const double p = 1.0 - 1.0 / (1.0 + std::exp(cells_[i]));
+    out[i] = static_cast<std::int8_t>(std::lround(100.0 * p));
+  }
+  return out;
+}
+
+void OccupancyMap::write(const std::string& stem) const {
+  cv::Mat image(config_.height, config_.width, CV_8UC1);
+  for (int row = 0; row < config_.height; ++row) {
+    for (int col = 0; col < config_.width; ++col) {
+      const int c = classify(col, row);
+      image.at<std::uint8_t>(config_.height - 1 - row, col) = c == 1 ? 0 : c == 0 ? 254 : 205;
+    }
+  }
+  const std::string png = stem + ".png";
+  if (!cv::imwrite(png, image)) throw std::runtime_error("cannot write " + png);
+  std::ofstream yaml(stem + ".yaml");
+  yaml << "image: " << std::filesystem::path(png).filename().string() << "\n"
+       << "resolution: " << config_.resolution << "\n"
+       << "origin: [" << config_.origin.x() << ", " << config_.origin.y() << ", 0.0]\n"
+       << "negate: 0\n"
+       << "occupied_thresh: " << config_.occupied_thresh << "\n"
+       << "free_thresh: " << config_.free_thresh << "\n";
+  if (!yaml) throw std::runtime_error("cannot write " + stem + ".yaml");
+}
+
+}  // namespace marblebot::perception

@@ -1,0 +1,3 @@
+marblebot_test(perception_unit_tests
+  SOURCES scan_points_test.cc line_fit_test.cc lines_test.cc lidar_marbles_test.cc
+  DEPS marblebot_perception)

@@ -1,0 +1,130 @@
+// Lidar marbles on hand-made sweeps: free-standing marbles, a marble against a wall,
+// room corners and convex corners (which must give nothing), flat walls, noise.
+#include "perception/lidar_marbles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synthetic.h"
+
+namespace marblebot::perception {
+namespace {
+
+using testing::Disc;
+using testing::makeScan;
+using testing::SyntheticWorld;
+using testing::Wall;
+
+constexpr double kSection = 0.48990;  // sqrt(0.5² − 0.1²)
+
+std::vector<LidarMarble> detect(const SyntheticWorld& world, const Pose2D& pose, double sigma = 0.0,
+                                unsigned seed = 1) {
+  const Scan scan = makeScan(world, pose, sigma, seed);
+  LidarMarbleConfig config;
+  config.noise_sigma = std::max(sigma, 0.005);
+  const auto segments = splitSegments(scanPoints(scan, pose), scan.angle_increment);
+  return detectLidarMarbles(segments, scan.mount, pose, config);
+}
+
+TEST(LidarMarbles, SectionRadiusAtBeamHeight) {
+  EXPECT_NEAR(LidarMarbleConfig{}.sectionRadius(), kSection, 1e-4);
+}
+
+TEST(LidarMarbles, FreeStandingMarblesAtSeveralRanges) {
+  for (double d : {1.0, 2.5, 5.0, 7.5}) {
+    const Vec2 centre(d, 0.3 * d);
+    SyntheticWorld world{{}, {{centre, kSection}}};
+    const Pose2D pose{0.0, 0.0, 0.0};
+    const auto found = detect(world, pose);
+    ASSERT_EQ(found.size(), 1u) << d;
+    EXPECT_LT((found[0].world - centre).norm(), 0.02) << d;
+    EXPECT_NEAR(found[0].sphere_radius, 0.5, 0.05) << d;
+    EXPECT_NEAR(found[0].range, centre.norm(), 0.02);
+    EXPECT_NEAR(found[0].bearing, std::atan2(centre.y(), centre.x()), 0.01);
+  }
+}
+
+TEST(LidarMarbles, WorldFrameFromPose) {
+  const Pose2D pose{3.0, -2.0, 1.0};
+  const Vec2 centre = toParent(pose, Vec2(3.0, -1.0));
+  SyntheticWorld world{{}, {{centre, kSection}}};
+  const auto found = detect(world, pose);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_LT((found[0].world - centre).norm(), 0.02);
+}
+
+TEST(LidarMarbles, MarbleTouchingAWallIsFound) {
+  // The marble's section touches the wall x = 4; seen from several angles.
+  const Vec2 centre(4.0 - kSection, 0.0);
+  SyntheticWorld world{{{{4, -10}, {4, 10}}}, {{centre, kSection}}};
+  for (double y : {-2.0, 0.0, 1.5, 3.0}) {
+    const auto found = detect(world, Pose2D{0.0, y, 0.0});
+    ASSERT_EQ(found.size(), 1u) << y;
+    EXPECT_LT((found[0].world - centre).norm(), 0.03) << y;
+  }
+}
+
+TEST(LidarMarbles, MarbleInACorner) {
+  const Vec2 centre(4.0 - kSection, 4.0 - kSection);
+  SyntheticWorld world{{{{4, -10}, {4, 4}}, {{-10, 4}, {4, 4}}}, {{centre, kSection}}};
+  const auto found = detect(world, Pose2D{0.0, 0.0, 0.7});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_LT((found[0].world - centre).norm(), 0.03);
+}
+
+TEST(LidarMarbles, NoDetectionInRoomCorners) {
+  // A room seen from many poses: its concave corners curve away from the robot.
+  SyntheticWorld room{
+      {{{-3, -3}, {3, -3}}, {{3, -3}, {3, 3}}, {{3, 3}, {-3, 3}}, {{-3, 3}, {-3, -3}}}, {}};
+  for (double x : {-2.0, 0.0, 1.5})
+    for (double th : {0.0, 0.8, 2.4, -2.0})
+      for (double sigma : {0.0, 0.01, 0.03}) {
+        const auto found = detect(room, Pose2D{x, 0.5 * x, th}, sigma, 11);
+        EXPECT_TRUE(found.empty()) << x << " " << th << " " << sigma;
+      }
+}
+
+TEST(LidarMarbles, NoDetectionOnConvexCorners) {
+  // A square pillar and a door jamb (wall ends): corners that bulge towards the robot.
+  SyntheticWorld world{{{{2, -0.4}, {2.8, -0.4}},
+                        {{2.8, -0.4}, {2.8, 0.4}},
+                        {{2.8, 0.4}, {2, 0.4}},
+                        {{2, 0.4}, {2, -0.4}},
+                        {{-1, 3}, {1, 3}},
+                        {{1, 3}, {1, 3.15}},
+                        {{1, 3.15}, {-1, 3.15}}},
+                       {}};
+  for (double y : {-2.0, -1.0, 0.0, 1.0, 2.0})
+    for (double sigma : {0.0, 0.01, 0.03}) {
+      const auto found = detect(world, Pose2D{0.0, y, 0.2 * y}, sigma, 5);
+      EXPECT_TRUE(found.empty()) << y << " " << sigma;
+    }
+}
+
+TEST(LidarMarbles, NoDetectionOnFlatWalls) {
+  SyntheticWorld world{{{{3, -10}, {3, 10}}, {{-10, 2}, {10, 2}}}, {}};
+  for (double sigma : {0.0, 0.03}) EXPECT_TRUE(detect(world, Pose2D{}, sigma, 2).empty());
+}
+
+TEST(LidarMarbles, NoisyMarblesStillFound) {
+  const Vec2 a(3.0, 1.0), b(4.0, -1.5);
+  SyntheticWorld world{{{{6, -10}, {6, 10}}}, {{a, kSection}, {b, kSection}}};
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const auto found = detect(world, Pose2D{}, 0.01, seed);
+    ASSERT_EQ(found.size(), 2u) << seed;
+    for (const auto& m : found) {
+      EXPECT_LT(std::min((m.world - a).norm(), (m.world - b).norm()), 0.05) << seed;
+    }
+  }
+}
+
+TEST(LidarMarbles, TwoMarblesSideBySide) {
+  const Vec2 a(3.0, kSection), b(3.0, -kSection);
+  SyntheticWorld world{{}, {{a, kSection}, {b, kSection}}};
+  const auto found = detect(world, Pose2D{});
+  ASSERT_EQ(found.size(), 2u);
+}
+
+}  // namespace
+}  // namespace marblebot::perception
