@@ -15,6 +15,8 @@
 
 namespace marblebot::perception::testing {
 
+using Vec3 = Eigen::Vector3d;
+
 struct Wall {
   Vec2 a, b;
 };
@@ -102,12 +104,25 @@ struct SyntheticImage {
     const double beta = std::asin(0.5 / distance);
     return {u - 0.5, v - 0.5, fx * std::tan(beta) / (x / distance)};
   }
-  // Draws a flat blue disc (the detector must not depend on shading).
+  // Paints the exact silhouette of the sphere (every pixel whose ray passes within the
+  // sphere's angular radius of its centre) in one flat colour: later marbles cover earlier
+  // ones, as a nearer marble would. The detector must not depend on shading.
   void drawMarble(double distance, double bearing, cv::Scalar rgb_colour = {0, 0, 204}) {
-    const cv::Vec3d c = project(distance, bearing);
-    const int shift = 4;  // sub-pixel drawing
-    cv::circle(rgb, cv::Point(int(std::lround(c[0] * 16)), int(std::lround(c[1] * 16))),
-               int(std::lround(c[2] * 16)), rgb_colour, cv::FILLED, cv::LINE_8, shift);
+    const double rise = 0.5 - 0.35;
+    const double horizontal = std::sqrt(distance * distance - rise * rise);
+    const Vec3 centre(horizontal * std::cos(bearing), horizontal * std::sin(bearing), rise);
+    const Vec3 axis = centre.normalized();
+    const double cos_beta = std::cos(std::asin(0.5 / distance));
+    for (int v = 0; v < rgb.rows; ++v) {
+      for (int u = 0; u < rgb.cols; ++u) {
+        const Vec3 ray = Vec3(1.0, -(u + 0.5 - 160.0) / fx, -(v + 0.5 - 120.0) / fx).normalized();
+        if (ray.dot(axis) >= cos_beta) {
+          rgb.at<cv::Vec3b>(v, u) =
+              cv::Vec3b(static_cast<uchar>(rgb_colour[0]), static_cast<uchar>(rgb_colour[1]),
+                        static_cast<uchar>(rgb_colour[2]));
+        }
+      }
+    }
   }
 };
 

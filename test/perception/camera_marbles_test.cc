@@ -1,0 +1,125 @@
+// Camera marbles on hand-drawn frames: single, cut by each border, overlapping pairs,
+// occluded by a wall, and frames with nothing blue.
+#include "perception/camera_marbles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synthetic.h"
+
+namespace marblebot::perception {
+namespace {
+
+using testing::SyntheticImage;
+
+// Camera-to-centre distance of a detection (the detector also reports it).
+double distanceOf(const CameraMarble& m) { return m.distance; }
+
+TEST(CameraMarbles, NothingBlueNothingFound) {
+  SyntheticImage image;
+  cv::rectangle(image.rgb, cv::Rect(50, 50, 100, 60), cv::Scalar(200, 30, 30), cv::FILLED);
+  CameraMarbleDetector detector;
+  EXPECT_TRUE(detector.detect(image.frame(), Pose2D{}).empty());
+}
+
+TEST(CameraMarbles, SingleMarbleRangeAndBearing) {
+  for (double d : {1.5, 3.0, 6.0, 9.5}) {
+    for (double bearing : {0.0, 0.3, -0.35}) {
+      SyntheticImage image;
+      image.drawMarble(d, bearing);
+      CameraMarbleDetector detector;
+      const auto found = detector.detect(image.frame(), Pose2D{});
+      ASSERT_EQ(found.size(), 1u) << d << " " << bearing;
+      EXPECT_NEAR(distanceOf(found[0]), d, 0.05 * d) << d << " " << bearing;
+      EXPECT_NEAR(found[0].bearing, std::atan2(d * std::sin(bearing), 0.2 + d * std::cos(bearing)),
+                  0.03)
+          << d << " " << bearing;
+    }
+  }
+}
+
+TEST(CameraMarbles, WorldPositionFromPose) {
+  SyntheticImage image;
+  image.drawMarble(4.0, 0.0);
+  const Pose2D pose{2.0, 1.0, 1.5707963};
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(image.frame(), pose);
+  ASSERT_EQ(found.size(), 1u);
+  // 0.2 m mount + ~4 m ahead, i.e. north of the robot.
+  const double horizontal = std::sqrt(16.0 - 0.15 * 0.15);
+  EXPECT_NEAR(found[0].world.x(), 2.0, 0.08);
+  EXPECT_NEAR(found[0].world.y(), 1.0 + 0.2 + horizontal, 0.2);
+}
+
+TEST(CameraMarbles, CutByTheImageBorder) {
+  // Marbles whose centre is near or beyond the left/right border and a close marble that
+  // runs off the bottom: the radius comes from the visible arc only.
+  const double half_fov = 1.047 / 2;
+  for (double bearing : {half_fov, -half_fov, half_fov + 0.05}) {
+    SyntheticImage image;
+    image.drawMarble(3.0, bearing);
+    CameraMarbleDetector detector;
+    const auto found = detector.detect(image.frame(), Pose2D{});
+    ASSERT_EQ(found.size(), 1u) << bearing;
+    EXPECT_TRUE(found[0].touches_border);
+    EXPECT_NEAR(distanceOf(found[0]), 3.0, 0.08 * 3.0) << bearing;
+  }
+  SyntheticImage close;
+  close.drawMarble(1.2, 0.0);  // runs off the top and the bottom of the image
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(close.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(distanceOf(found[0]), 1.2, 0.08 * 1.2);
+}
+
+TEST(CameraMarbles, OverlappingPairIsSeparated) {
+  // The far marble first, the near one drawn over it, overlapping by about a third.
+  struct Pair {
+    double far_d, far_b, near_d, near_b;
+  };
+  for (const Pair& p :
+       {Pair{6.0, 0.05, 3.0, -0.05}, Pair{5.0, -0.1, 4.0, 0.0}, Pair{8.0, 0.2, 4.0, 0.1}}) {
+    SyntheticImage image;
+    image.drawMarble(p.far_d, p.far_b);
+    image.drawMarble(p.near_d, p.near_b);
+    CameraMarbleDetector detector;
+    auto found = detector.detect(image.frame(), Pose2D{});
+    ASSERT_EQ(found.size(), 2u) << p.far_d << " " << p.near_d;
+    std::sort(found.begin(), found.end(),
+              [](const auto& a, const auto& b) { return a.distance < b.distance; });
+    EXPECT_NEAR(found[0].distance, p.near_d, 0.06 * p.near_d);
+    EXPECT_NEAR(found[1].distance, p.far_d, 0.08 * p.far_d);
+  }
+}
+
+TEST(CameraMarbles, OccludedByAWall) {
+  // A grey wall edge hides the right third of the marble.
+  SyntheticImage image;
+  image.drawMarble(4.0, 0.0);
+  const cv::Vec3d c = image.project(4.0, 0.0);
+  cv::rectangle(image.rgb, cv::Point(int(c[0] + 0.4 * c[2]), 0), cv::Point(319, 239),
+                cv::Scalar(90, 90, 90), cv::FILLED);
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].distance, 4.0, 0.08 * 4.0);
+}
+
+TEST(CameraMarbles, ShadedMarble) {
+  // A darker lower half, as a lit sphere would be, is still the same marble.
+  SyntheticImage image;
+  image.drawMarble(3.0, 0.1, {0, 0, 204});
+  const cv::Vec3d c = image.project(3.0, 0.1);
+  cv::Mat lower = image.rgb(cv::Rect(0, int(c[1]), 320, 240 - int(c[1])));
+  cv::Mat mask;
+  cv::inRange(lower, cv::Scalar(0, 0, 200), cv::Scalar(0, 0, 210), mask);
+  lower.setTo(cv::Scalar(0, 0, 70), mask);
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].distance, 3.0, 0.05 * 3.0);
+}
+
+}  // namespace
+}  // namespace marblebot::perception

@@ -1,0 +1,82 @@
+#include "perception/occupancy_map.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "synthetic.h"
+
+namespace marblebot::perception {
+namespace {
+
+using testing::makeScan;
+using testing::SyntheticWorld;
+
+OccupancyConfig smallGrid() {
+  OccupancyConfig c;
+  c.resolution = 0.1;
+  c.origin = Vec2(-5, -5);
+  c.width = 100;
+  c.height = 100;
+  return c;
+}
+
+SyntheticWorld room() {
+  return {{{{-3, -3}, {3, -3}}, {{3, -3}, {3, 3}}, {{3, 3}, {-3, 3}}, {{-3, 3}, {-3, -3}}}, {}};
+}
+
+TEST(OccupancyMap, WallsOccupiedInteriorFreeOutsideUnknown) {
+  OccupancyMap map(smallGrid());
+  for (double th : {0.0, 2.0, -2.0, 3.1}) {
+    const Pose2D pose{0.5, -0.5, th};
+    for (unsigned k = 0; k < 5; ++k) map.integrate(makeScan(room(), pose, 0.01, k), pose);
+  }
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(3.0 + 0.02, 0.5), &col, &row));
+  EXPECT_EQ(map.classify(col, row), 1);
+  ASSERT_TRUE(map.cellOf(Vec2(1.0, 1.0), &col, &row));
+  EXPECT_EQ(map.classify(col, row), 0);
+  ASSERT_TRUE(map.cellOf(Vec2(4.2, 4.2), &col, &row));
+  EXPECT_EQ(map.classify(col, row), -1);
+  // Row 0 is the south edge: the wall y = -3 is row 20.
+  ASSERT_TRUE(map.cellOf(Vec2(0.0, -3.0 - 0.02), &col, &row));
+  EXPECT_EQ(row, 19);
+  const auto percent = map.toPercent();
+  EXPECT_GT(percent[static_cast<std::size_t>(row) * 100 + col], 65);
+}
+
+TEST(OccupancyMap, WritesMapServerPngAndYaml) {
+  OccupancyMap map(smallGrid());
+  for (int k = 0; k < 5; ++k) map.integrate(makeScan(room(), Pose2D{}, 0.0), Pose2D{});
+  const auto dir = std::filesystem::temp_directory_path() / "marblebot_map_test";
+  std::filesystem::create_directories(dir);
+  const std::string stem = (dir / "map").string();
+  map.write(stem);
+  const YAML::Node yaml = YAML::LoadFile(stem + ".yaml");
+  EXPECT_EQ(yaml["image"].as<std::string>(), "map.png");
+  EXPECT_DOUBLE_EQ(yaml["resolution"].as<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(yaml["origin"][0].as<double>(), -5.0);
+  const cv::Mat png = cv::imread(stem + ".png", cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(png.rows, 100);
+  // The wall x = 3 ahead of the robot, at y = 0.05: image row 49 (north up), column 79 or 80
+  // (the wall lies on the cell boundary).
+  EXPECT_EQ(std::min(png.at<std::uint8_t>(49, 79), png.at<std::uint8_t>(49, 80)), 0);
+  EXPECT_EQ(png.at<std::uint8_t>(49, 60), 254);
+  EXPECT_EQ(png.at<std::uint8_t>(0, 0), 205);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OccupancyMap, NoReturnBeamsClearToMaxRange) {
+  OccupancyMap map(smallGrid());
+  const Scan scan = makeScan({}, Pose2D{});
+  for (int k = 0; k < 5; ++k) map.integrate(scan, Pose2D{});
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(4.5, 0.0), &col, &row));
+  EXPECT_EQ(map.classify(col, row), 0);
+}
+
+}  // namespace
+}  // namespace marblebot::perception
