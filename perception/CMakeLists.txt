@@ -4,5 +4,9 @@
 marblebot_library(marblebot_perception
   SOURCES scan_points.cc line_fit.cc line_extraction.cc incremental_lines.cc
           split_and_merge.cc circle_fit.cc lidar_marbles.cc camera_marbles.cc
-          marble_fusion.cc occupancy_map.cc
-  DEPS marblebot_common PkgConfig::EIGEN3 PkgConfig::OPENCV)
+          marble_fusion.cc occupancy_map.cc pipeline.cc
+  DEPS marblebot_common PkgConfig::EIGEN3 PkgConfig::OPENCV PkgConfig::YAMLCPP)
+
+marblebot_executable(marblebot-perception
+  SOURCES perception_main.cc
+  DEPS marblebot_perception marblebot_lcm_node CLI11::CLI11)

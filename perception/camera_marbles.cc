@@ -17,8 +17,9 @@ struct Cone {
 };
 
 Ray pixelRay(const CameraFrame& f, double u, double v) {
-  // Pixel (u, v) covers [u, u+1) × [v, v+1); the principal point is in those coordinates.
-  return Ray(1.0, -(u + 0.5 - f.cx) / f.fx, -(v + 0.5 - f.cy) / f.fy).normalized();
+  // Pixel (u, v) is centred at (u, v) in the coordinates of the principal point (the
+  // simulator's renderer and OpenCV's convention).
+  return Ray(1.0, -(u - f.cx) / f.fx, -(v - f.cy) / f.fy).normalized();
 }
 
 std::optional<Cone> coneFromPlane(const Ray& m) {
@@ -67,8 +68,8 @@ std::vector<std::size_t> inliersOf(const Cone& cone, const std::vector<Ray>& ray
 // The cone as an approximate circle in the image: centre and radius in pixels.
 void projectCone(const CameraFrame& f, const Cone& cone, double* u, double* v, double* radius) {
   const Ray& n = cone.axis;
-  *u = f.cx - f.fx * n.y() / n.x() - 0.5;
-  *v = f.cy - f.fy * n.z() / n.x() - 0.5;
+  *u = f.cx - f.fx * n.y() / n.x();
+  *v = f.cy - f.fy * n.z() / n.x();
   *radius = f.fx * std::tan(cone.beta) / n.x();
 }
 

@@ -102,7 +102,7 @@ struct SyntheticImage {
     const double x = horizontal * std::cos(bearing), y = horizontal * std::sin(bearing);
     const double u = 160.0 - fx * y / x, v = 120.0 - fx * rise / x;
     const double beta = std::asin(0.5 / distance);
-    return {u - 0.5, v - 0.5, fx * std::tan(beta) / (x / distance)};
+    return {u, v, fx * std::tan(beta) / (x / distance)};
   }
   // Paints the exact silhouette of the sphere (every pixel whose ray passes within the
   // sphere's angular radius of its centre) in one flat colour: later marbles cover earlier
@@ -115,7 +115,7 @@ struct SyntheticImage {
     const double cos_beta = std::cos(std::asin(0.5 / distance));
     for (int v = 0; v < rgb.rows; ++v) {
       for (int u = 0; u < rgb.cols; ++u) {
-        const Vec3 ray = Vec3(1.0, -(u + 0.5 - 160.0) / fx, -(v + 0.5 - 120.0) / fx).normalized();
+        const Vec3 ray = Vec3(1.0, -(u - 160.0) / fx, -(v - 120.0) / fx).normalized();
         if (ray.dot(axis) >= cos_beta) {
           rgb.at<cv::Vec3b>(v, u) =
               cv::Vec3b(static_cast<uchar>(rgb_colour[0]), static_cast<uchar>(rgb_colour[1]),

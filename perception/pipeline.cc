@@ -1,0 +1,182 @@
+#include "perception/pipeline.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "common/input_error.h"
+#include "perception/incremental_lines.h"
+#include "perception/split_and_merge.h"
+
+namespace marblebot::perception {
+
+const char* algorithmName(LineAlgorithm algorithm) {
+  return algorithm == LineAlgorithm::kIncremental ? "incremental" : "split_and_merge";
+}
+
+std::optional<LineAlgorithm> parseAlgorithm(const std::string& name) {
+  if (name == "incremental") return LineAlgorithm::kIncremental;
+  if (name == "split_and_merge") return LineAlgorithm::kSplitAndMerge;
+  return std::nullopt;
+}
+
+std::optional<std::string> checkScan(const Scan& scan, int expected_beams) {
+  if (scan.ranges.empty()) return "ranges: empty";
+  if (static_cast<int>(scan.ranges.size()) != expected_beams) {
+    return "ranges: " + std::to_string(scan.ranges.size()) + " beams, expected " +
+           std::to_string(expected_beams);
+  }
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) ||
+      scan.angle_increment <= 0.0) {
+    return "angle_increment: not a positive finite angle";
+  }
+  if (!(scan.range_max > scan.range_min) || !(scan.range_min >= 0.0)) {
+    return "range_min/range_max: not an interval";
+  }
+  // +inf is "no return" (an open view is legal); NaN or -inf everywhere is a broken sensor.
+  bool any_reading = false;
+  for (float r : scan.ranges) any_reading |= std::isfinite(r) || r == INFINITY;
+  if (!any_reading) return "ranges: no valid reading (all NaN)";
+  return std::nullopt;
+}
+
+std::optional<std::string> checkFrame(const CameraFrame& frame, int pixel_format,
+                                      std::size_t data_size, int expected_width,
+                                      int expected_height) {
+  if (pixel_format != 1) return "pixel_format: " + std::to_string(pixel_format) + ", expected RGB8";
+  if (frame.width != expected_width || frame.height != expected_height) {
+    return "width/height: " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+           ", expected " + std::to_string(expected_width) + "x" + std::to_string(expected_height);
+  }
+  if (frame.row_stride < 3 * frame.width) return "row_stride: shorter than 3 * width";
+  if (data_size < static_cast<std::size_t>(frame.row_stride) * frame.height) {
+    return "data: " + std::to_string(data_size) + " bytes, shorter than row_stride * height";
+  }
+  if (!(frame.fx > 0.0) || !(frame.fy > 0.0) || !std::isfinite(frame.cx) ||
+      !std::isfinite(frame.cy)) {
+    return "fx/fy/cx/cy: not valid intrinsics";
+  }
+  return std::nullopt;
+}
+
+Pipeline::Pipeline(PipelineConfig config)
+    : config_(config), camera_(config.camera), fusion_(config.fusion), map_(config.map) {}
+
+std::vector<Line> Pipeline::extractLines(const std::vector<Segment>& segments,
+                                         LineAlgorithm algorithm) const {
+  return algorithm == LineAlgorithm::kIncremental ? incrementalLines(segments, config_.lines)
+                                                  : splitAndMerge(segments, config_.lines);
+}
+
+ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose2D& robot) {
+  ScanResult result;
+  const std::vector<ScanPoint> points = scanPoints(scan, robot);
+  const std::vector<Segment> segments =
+      splitSegments(points, scan.angle_increment, config_.segments);
+  result.marbles = detectLidarMarbles(segments, scan.mount, robot, config_.lidar);
+
+  // Marble arcs are no walls: lines and the map leave their beams out.
+  std::vector<bool> on_marble(scan.ranges.size(), false);
+  for (const LidarMarble& m : result.marbles) {
+    for (int b = m.first_beam; b <= m.last_beam; ++b) on_marble[static_cast<std::size_t>(b)] = true;
+  }
+  std::vector<ScanPoint> wall_points;
+  for (const ScanPoint& p : points) {
+    if (!on_marble[static_cast<std::size_t>(p.beam)]) wall_points.push_back(p);
+  }
+  const auto wall_segments = splitSegments(wall_points, scan.angle_increment, config_.segments);
+  result.lines = extractLines(wall_segments, config_.line_algorithm);
+
+  std::vector<MarbleDetection> detections;
+  for (const LidarMarble& m : result.marbles) {
+    detections.push_back({m.world, MarbleSource::kLidar, m.sphere_radius});
+  }
+  fusion_.addDetections(tick, detections);
+  fusion_.checkScan(tick, scan, robot);
+  map_.integrate(scan, robot, on_marble);
+  return result;
+}
+
+std::vector<CameraMarble> Pipeline::processFrame(std::int64_t tick, const CameraFrame& frame,
+                                                 const Pose2D& robot) {
+  std::vector<CameraMarble> marbles = camera_.detect(frame, robot);
+  std::vector<MarbleDetection> detections;
+  for (const CameraMarble& m : marbles) {
+    detections.push_back({m.world, MarbleSource::kCamera, config_.camera.sphere_radius});
+  }
+  fusion_.addDetections(tick, detections);
+  return marbles;
+}
+
+namespace {
+
+template <class T>
+void read(const YAML::Node& node, const char* key, T* value, const std::string& file,
+          const std::string& prefix) {
+  if (!node || !node[key]) return;
+  try {
+    *value = node[key].as<T>();
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, prefix + key, "not a valid value");
+  }
+}
+
+}  // namespace
+
+PipelineConfig loadPipelineConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "", "cannot read the file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("not YAML: ") + e.what());
+  }
+  PipelineConfig c;
+  std::string algorithm = algorithmName(c.line_algorithm);
+  read(root, "line_algorithm", &algorithm, path, "");
+  const auto parsed = parseAlgorithm(algorithm);
+  if (!parsed) throw InputError(path, "line_algorithm", "incremental or split_and_merge");
+  c.line_algorithm = *parsed;
+  read(root, "expected_beams", &c.expected_beams, path, "");
+  read(root, "expected_width", &c.expected_width, path, "");
+  read(root, "expected_height", &c.expected_height, path, "");
+  double noise = c.lines.noise_sigma;
+  read(root, "lidar_noise_sigma", &noise, path, "");
+  if (noise < 0) throw InputError(path, "lidar_noise_sigma", "must be >= 0");
+  c.lines.noise_sigma = c.lidar.noise_sigma = noise;
+  const YAML::Node lines = root["lines"];
+  read(lines, "theta_max", &c.lines.theta_max, path, "lines.");
+  read(lines, "theta_sigmas", &c.lines.theta_sigmas, path, "lines.");
+  read(lines, "distance_base", &c.lines.distance_base, path, "lines.");
+  read(lines, "min_points", &c.lines.min_points, path, "lines.");
+  read(lines, "min_length", &c.lines.min_length, path, "lines.");
+  const YAML::Node marbles = root["marbles"];
+  read(marbles, "sphere_radius", &c.lidar.sphere_radius, path, "marbles.");
+  c.camera.sphere_radius = c.lidar.sphere_radius;
+  read(marbles, "lidar_min_points", &c.lidar.min_points, path, "marbles.");
+  read(marbles, "camera_min_inliers", &c.camera.min_inliers, path, "marbles.");
+  const YAML::Node fusion = root["fusion"];
+  read(fusion, "gate", &c.fusion.gate, path, "fusion.");
+  read(fusion, "confirm_hits", &c.fusion.confirm_hits, path, "fusion.");
+  read(fusion, "drop_misses", &c.fusion.drop_misses, path, "fusion.");
+  const YAML::Node map = root["map"];
+  read(map, "resolution", &c.map.resolution, path, "map.");
+  read(map, "width", &c.map.width, path, "map.");
+  read(map, "height", &c.map.height, path, "map.");
+  if (map && map["origin"]) {
+    try {
+      c.map.origin = Vec2(map["origin"][0].as<double>(), map["origin"][1].as<double>());
+    } catch (const YAML::Exception&) {
+      throw InputError(path, "map.origin", "expected [x, y]");
+    }
+  }
+  if (!(c.map.resolution > 0) || c.map.width <= 0 || c.map.height <= 0 ||
+      static_cast<double>(c.map.width) * c.map.height > 5e7) {
+    throw InputError(path, "map", "resolution must be > 0 and width × height in 1..5e7 cells");
+  }
+  if (c.expected_beams <= 0) throw InputError(path, "expected_beams", "must be > 0");
+  return c;
+}
+
+}  // namespace marblebot::perception

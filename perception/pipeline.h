@@ -1,0 +1,81 @@
+// Perception as one object, values in and values out: a sweep gives lines, lidar marbles,
+// fusion updates and map updates; a camera frame gives camera marbles and fusion updates.
+// The node (perception_main.cc) and the evaluation both drive this, so what is evaluated
+// is what runs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/camera_marbles.h"
+#include "perception/lidar_marbles.h"
+#include "perception/line_extraction.h"
+#include "perception/marble_fusion.h"
+#include "perception/occupancy_map.h"
+#include "perception/scan_points.h"
+
+namespace marblebot::perception {
+
+enum class LineAlgorithm { kIncremental, kSplitAndMerge };
+
+struct PipelineConfig {
+  LineAlgorithm line_algorithm = LineAlgorithm::kSplitAndMerge;
+  SegmentConfig segments;
+  LineConfig lines;
+  LidarMarbleConfig lidar;
+  CameraMarbleConfig camera;
+  FusionConfig fusion;
+  OccupancyConfig map;
+  int expected_beams = 200;  // a sweep with another count is dropped
+  int expected_width = 320;  // a frame of another size is dropped
+  int expected_height = 240;
+};
+
+// Loads a YAML configuration (every key optional; see perception/perception.yaml).
+// Throws InputError naming the file and the key on a bad value.
+PipelineConfig loadPipelineConfig(const std::string& path);
+
+const char* algorithmName(LineAlgorithm algorithm);
+// "incremental" or "split_and_merge"; nullopt otherwise.
+std::optional<LineAlgorithm> parseAlgorithm(const std::string& name);
+
+// Why a sweep is unusable (nullopt = usable): wrong beam count, empty, no finite reading
+// at all while not every beam is a clean no-return, bad angles or range limits.
+std::optional<std::string> checkScan(const Scan& scan, int expected_beams);
+// Why a frame is unusable: wrong size, wrong format, short data, bad intrinsics.
+std::optional<std::string> checkFrame(const CameraFrame& frame, int pixel_format,
+                                      std::size_t data_size, int expected_width,
+                                      int expected_height);
+
+struct ScanResult {
+  std::vector<Line> lines;  // robot frame
+  std::vector<LidarMarble> marbles;
+};
+
+class Pipeline {
+ public:
+  explicit Pipeline(PipelineConfig config = {});
+
+  ScanResult processScan(std::int64_t tick, const Scan& scan, const Pose2D& robot);
+  std::vector<CameraMarble> processFrame(std::int64_t tick, const CameraFrame& frame,
+                                         const Pose2D& robot);
+  // Lines only (for the evaluation and the benchmark of each algorithm).
+  std::vector<Line> extractLines(const std::vector<Segment>& segments,
+                                 LineAlgorithm algorithm) const;
+
+  MarbleFusion& fusion() { return fusion_; }
+  const MarbleFusion& fusion() const { return fusion_; }
+  OccupancyMap& map() { return map_; }
+  const OccupancyMap& map() const { return map_; }
+  const PipelineConfig& config() const { return config_; }
+
+ private:
+  PipelineConfig config_;
+  CameraMarbleDetector camera_;
+  MarbleFusion fusion_;
+  OccupancyMap map_;
+};
+
+}  // namespace marblebot::perception

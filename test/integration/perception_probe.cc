@@ -1,0 +1,154 @@
+// perception_probe: drives a real marblebot-perception process over LCM. It publishes a
+// few ticks of POSE_TRUTH + SCAN + CAMERA of a hand-made scene (a wall 4 m ahead, a
+// marble in front of it, the same marble drawn in the camera frame), plus bad messages
+// (wrong beam count, all-NaN scan, wrong-size image), and checks the answers: LINES with
+// the wall, MARBLES_LIDAR and MARBLES_CAMERA with the marble, MARBLES with a stable id,
+// and a HEARTBEAT that counted the bad messages. Each tick is re-sent until its answer
+// arrives (the node may still be starting): the answers are the synchronisation.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <marblebot/heartbeat_t.hpp>
+#include <marblebot/image_t.hpp>
+#include <marblebot/laser_scan_t.hpp>
+#include <marblebot/line_list_t.hpp>
+#include <marblebot/marble_list_t.hpp>
+#include <marblebot/pose2d_t.hpp>
+#include <set>
+
+#include "common/cli.h"
+#include "common/lcm_node.h"
+#include "test/perception/synthetic.h"
+
+namespace {
+
+using namespace marblebot;
+namespace pt = marblebot::perception::testing;
+
+const Vec2 kMarble(3.0, 0.3);
+
+laser_scan_t scanMessage(std::int64_t tick, int beams) {
+  pt::SyntheticWorld world{{{{4.0, -10}, {4.0, 10}}}, {{kMarble, 0.4899}}};
+  const auto scan = pt::makeScan(world, Pose2D{}, 0.0, 1, beams);
+  laser_scan_t m;
+  m.utime = tick * 100000;
+  m.tick = tick;
+  m.angle_min = static_cast<float>(scan.angle_min);
+  m.angle_increment = static_cast<float>(scan.angle_increment);
+  m.range_min = 0.08f;
+  m.range_max = 10.0f;
+  m.mount_x = 0.2f;
+  m.mount_y = 0.0f;
+  m.mount_height = 0.4f;
+  m.ranges = scan.ranges;
+  m.nranges = static_cast<int>(m.ranges.size());
+  return m;
+}
+
+image_t imageMessage(std::int64_t tick, int width = 320) {
+  pt::SyntheticImage image;
+  const Vec2 from_camera = kMarble - Vec2(0.2, 0.0);
+  image.drawMarble(std::hypot(from_camera.norm(), 0.15),
+                   std::atan2(from_camera.y(), from_camera.x()));
+  image_t m;
+  m.utime = tick * 100000;
+  m.tick = tick;
+  m.width = width;
+  m.height = 240;
+  m.row_stride = 3 * width;
+  m.pixel_format = image_t::PIXEL_FORMAT_RGB8;
+  m.fx = m.fy = static_cast<float>(image.fx);
+  m.cx = 160;
+  m.cy = 120;
+  m.mount_x = 0.2f;
+  m.mount_height = 0.35f;
+  m.data.assign(image.rgb.data, image.rgb.data + 3 * 320 * 240);
+  m.data.resize(static_cast<std::size_t>(m.row_stride) * 240);
+  m.size = static_cast<int>(m.data.size());
+  return m;
+}
+
+pose2d_t poseMessage(std::int64_t tick) {
+  pose2d_t p{};
+  p.utime = tick * 100000;
+  p.tick = tick;
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Publishes synthetic sensor ticks to marblebot-perception and checks its answers."};
+  std::string url;
+  int ticks = 5;
+  app.add_option("--ticks", ticks, "good ticks to send");
+  addLcmUrlOption(app, url);
+  return runMain("perception_probe", app, argc, argv, [&] {
+    LcmNode node("perception_probe", resolveLcmUrl(url));
+    std::int64_t lines_tick = -1, fused_tick = -1, camera_tick = -1;
+    bool lines_ok = true, lidar_ok = true, camera_ok = true;
+    std::set<int> fused_ids;
+    int fused_count = 0;
+    std::int64_t dropped = 0;
+    node.subscribe<line_list_t>("LINES", [&](const line_list_t& m) {
+      lines_tick = std::max(lines_tick, m.tick);
+      bool wall = false;
+      for (const auto& l : m.lines) wall |= std::abs(l.r - 4.0) < 0.03 && std::abs(l.alpha) < 0.02;
+      lines_ok &= wall;
+    });
+    node.subscribe<marble_list_t>("MARBLES_LIDAR", [&](const marble_list_t& m) {
+      lidar_ok &= m.nmarbles == 1 &&
+                  std::hypot(m.marbles[0].x - kMarble.x(), m.marbles[0].y - kMarble.y()) < 0.03;
+    });
+    node.subscribe<marble_list_t>("MARBLES_CAMERA", [&](const marble_list_t& m) {
+      camera_tick = std::max(camera_tick, m.tick);
+      camera_ok &= m.nmarbles == 1 &&
+                   std::hypot(m.marbles[0].x - kMarble.x(), m.marbles[0].y - kMarble.y()) < 0.25;
+    });
+    node.subscribe<marble_list_t>("MARBLES", [&](const marble_list_t& m) {
+      fused_tick = std::max(fused_tick, m.tick);
+      for (const auto& mm : m.marbles) fused_ids.insert(mm.id);
+      fused_count = m.nmarbles;
+    });
+    node.subscribe<heartbeat_t>("HEARTBEAT", [&](const heartbeat_t& h) {
+      if (h.node == "marblebot-perception") dropped = h.dropped;
+    });
+
+    for (std::int64_t tick = 0; tick < ticks; ++tick) {
+      for (int attempt = 0; attempt < 200 && (fused_tick < tick || camera_tick < tick); ++attempt) {
+        node.publish("CAMERA", imageMessage(tick));
+        node.publish("POSE_TRUTH", poseMessage(tick));
+        node.publish("SCAN", scanMessage(tick, 200));
+        for (int k = 0; k < 10 && (fused_tick < tick || camera_tick < tick); ++k) node.spinOnce(10);
+      }
+      if (fused_tick < tick) {
+        std::cerr << "perception_probe: no MARBLES for tick " << tick << '\n';
+        return 1;
+      }
+    }
+    // Bad input: the node must count and drop it and still answer the next good tick.
+    // The HEARTBEAT (1 Hz of wall time) reports the count; bad messages are re-sent with
+    // each round until it does, since UDP may lose a large frame.
+    laser_scan_t nan_scan = scanMessage(ticks, 200);
+    for (auto& r : nan_scan.ranges) r = std::nanf("");
+    laser_scan_t empty = scanMessage(ticks, 200);
+    empty.ranges.clear();
+    empty.nranges = 0;
+    const std::int64_t next = ticks;
+    for (int round = 0; round < 100 && (fused_tick < next || dropped < 4); ++round) {
+      node.publish("SCAN", scanMessage(next, 150));
+      node.publish("SCAN", nan_scan);
+      node.publish("SCAN", empty);
+      node.publish("CAMERA", imageMessage(next, 300));
+      node.publish("POSE_TRUTH", poseMessage(next));
+      node.publish("SCAN", scanMessage(next, 200));
+      for (int k = 0; k < 10; ++k) node.spinOnce(10);
+    }
+    std::cout << "perception_probe: lines " << lines_ok << ", lidar " << lidar_ok << ", camera "
+              << camera_ok << ", fused ids " << fused_ids.size() << " (last list " << fused_count
+              << "), dropped " << dropped << ", last tick " << fused_tick << '\n';
+    const bool ok = lines_ok && lidar_ok && camera_ok && fused_ids.size() == 1 &&
+                    fused_count == 1 && dropped >= 4 && fused_tick >= next;
+    return ok ? 0 : 1;
+  });
+}
