@@ -10,3 +10,9 @@ marblebot_library(marblebot_perception
 marblebot_executable(marblebot-perception
   SOURCES perception_main.cc
   DEPS marblebot_perception marblebot_lcm_node CLI11::CLI11)
+
+# The evaluation renders its sensor data with the simulator's own sensor code.
+marblebot_library(marblebot_perception_eval SOURCES eval_truth.cc DEPS marblebot_perception)
+marblebot_executable(marblebot-perception-eval
+  SOURCES perception_eval.cc
+  DEPS marblebot_perception_eval marblebot_sim_sensors CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,59 @@
+#include "perception/eval_truth.h"
+
+#include <cmath>
+
+namespace marblebot::perception {
+
+Line wallLineNormalForm(const GridMap& grid, const WallLine& wall) {
+  Line line;
+  const double value = wall.vertical ? grid.origin().x() + wall.index * grid.resolution()
+                                     : grid.origin().y() + wall.index * grid.resolution();
+  line.r = value;
+  line.alpha = wall.vertical ? 0.0 : 0.5 * M_PI;
+  normalise(&line.r, &line.alpha);
+  return line;
+}
+
+std::optional<WallLine> wallLineOfHit(const GridMap& grid, const Vec2& hit, double tolerance) {
+  const Vec2 rel = (hit - grid.origin()) / grid.resolution();
+  const double kx = std::round(rel.x()), ky = std::round(rel.y());
+  const double dx = std::abs(rel.x() - kx) * grid.resolution();
+  const double dy = std::abs(rel.y() - ky) * grid.resolution();
+  if (std::min(dx, dy) > tolerance) return std::nullopt;
+  // On a vertex both are small: the face is the one whose far side is occupied.
+  if (dx <= tolerance && dy <= tolerance) return std::nullopt;
+  if (dx < dy) return WallLine{true, static_cast<long>(kx)};
+  return WallLine{false, static_cast<long>(ky)};
+}
+
+bool matchesWall(const Line& world_line, const Line& wall, double max_dr, double max_dalpha) {
+  double dr = std::abs(world_line.r - wall.r);
+  double da = std::abs(angleDiff(world_line.alpha, wall.alpha));
+  // Near r = 0 the normal may flip: compare with the flipped form too.
+  const double dr_flip = std::abs(world_line.r + wall.r);
+  const double da_flip = std::abs(angleDiff(world_line.alpha, wall.alpha + M_PI));
+  if (dr_flip < max_dr && da_flip < max_dalpha) return true;
+  return dr < max_dr && da < max_dalpha;
+}
+
+std::vector<Vec2> wallCorners(const GridMap& grid) {
+  std::vector<Vec2> corners;
+  auto occ = [&](int col, int row) { return grid.at(Pixel{col, row}) != Cell::kFree; };
+  for (int row = 0; row <= grid.height(); ++row) {
+    for (int col = 0; col <= grid.width(); ++col) {
+      // The vertex at the top-left corner of cell (col, row) in image order.
+      const bool a = occ(col - 1, row - 1), b = occ(col, row - 1), c = occ(col - 1, row),
+                 d = occ(col, row);
+      const int n = a + b + c + d;
+      const bool diagonal = n == 2 && a == d;
+      if (n == 1 || n == 3 || diagonal) {
+        const double x = grid.origin().x() + col * grid.resolution();
+        const double y = grid.origin().y() + (grid.height() - row) * grid.resolution();
+        corners.emplace_back(x, y);
+      }
+    }
+  }
+  return corners;
+}
+
+}  // namespace marblebot::perception
