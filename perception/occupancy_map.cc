@@ -70,8 +70,8 @@ void OccupancyMap::integrate(const Scan& scan, const Pose2D& robot, const std::v
     if (!hit) range = scan.range_max;
     if (range < scan.range_min) continue;
     const double angle = robot.theta + scan.angle_min + scan.angle_increment * double(i);
-    const Vec2 end = sensor + range * Vec2(std::cos(angle), std::sin(angle));
-    traceBeam(sensor, end, hit);
+    const Vec2 dir(std::cos(angle), std::sin(angle));
+    traceBeam(sensor, sensor + (hit ? range + config_.hit_depth : range) * dir, hit);
   }
 }
 

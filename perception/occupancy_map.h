@@ -21,6 +21,8 @@ struct OccupancyConfig {
   double hit = 0.85;              // log-odds added at a beam's end
   double miss = -0.4;             // log-odds added along a beam
   double clamp = 4.0;             // |log-odds| bound
+  double hit_depth = 0.02;        // m: the hit cell is the one this far beyond the surface,
+                                  // so a wall on a cell face marks the wall's cell
   double occupied_thresh = 0.65;  // map_server thresholds for the export
   double free_thresh = 0.196;
 };

@@ -8,10 +8,6 @@
 // scan hits, lidar marbles (within 8 m) and camera marbles (visible, within 10 m) against
 // the placed marbles, separation of overlapping camera pairs (scenes built for it), and
 // the map IoU after a scripted drive. Prints a table, writes CSV and PNG examples.
-// GCC 12 reports Eigen's aligned loads of std::optional<Vec2> temporaries as maybe
-// uninitialised here (a known false positive at -O2); the values are always set.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
@@ -293,17 +289,32 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
     const auto lines = pipeline.extractLines(segments, algorithm);
     if (algorithm == LineAlgorithm::kSplitAndMerge) sm_lines = lines;
     std::set<WallLine> matched;
+    // Compared in the robot frame, where the line was measured: in the world frame an
+    // angle error would be amplified into r by the distance from the world origin.
+    const Pose2D to_robot = inverse(pose);
     for (const Line& l : lines) {
       const Line w = transformLine(l, pose);
       bool any = false;
       for (const auto& [wall, hits] : truth.wall_hits) {
-        if (matchesWall(w, wallLineNormalForm(world.grid, wall), 0.05, 2 * kDeg)) {
+        const Line wall_robot = transformLine(wallLineNormalForm(world.grid, wall), to_robot);
+        if (matchesWall(l, wall_robot, 0.05, 2 * kDeg)) {
           any = true;
           matched.insert(wall);
         }
       }
       counts->line_det[name]++;
       if (!any) counts->line_fp[name]++;
+      if (!any && std::getenv("MB_DEBUG")) {
+        double best_dr = 1e9, best_da = 1e9;
+        for (const auto& [wall, hits] : truth.wall_hits) {
+          const Line g = transformLine(wallLineNormalForm(world.grid, wall), to_robot);
+          if (std::abs(angleDiff(l.alpha, g.alpha)) < 0.1 && std::abs(l.r - g.r) < std::abs(best_dr))
+            best_dr = l.r - g.r, best_da = angleDiff(l.alpha, g.alpha);
+        }
+        std::cerr << name << " FP r " << w.r << " a " << w.alpha << " n " << l.npoints << " len "
+                  << l.length() << " rms " << l.rms << " range " << (0.5 * (l.p0 + l.p1)).norm()
+                  << " best dr " << best_dr << " da " << best_da / kDeg << "\n";
+      }
     }
     for (const auto& [wall, hits] : truth.wall_hits) {
       // Visible: at least 6 beams and 0.5 m of the wall line seen.
@@ -394,7 +405,7 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
   sim::CameraConfig camera;
   std::uniform_real_distribution<double> u(0.0, 1.0);
   CameraMarbleDetector detector(config.camera);
-  int drawn = 0;
+  int drawn = 0, rejected_clearance = 0, rejected_hidden = 0;
   for (int k = 0, tries = 0; k < n && tries < 50 * n; ++tries) {
     const auto start = free.sample(rng, 0.5, 1e9);
     if (!start) break;
@@ -408,12 +419,15 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
     // Angular offset between 30 % and 90 % of the sum of the angular radii: they overlap.
     const double off = (0.3 + 0.6 * u(rng)) * (beta1 + beta2) * (u(rng) < 0.5 ? -1 : 1);
     const Vec2 cam = toParent(pose, Vec2(camera.mount_x, 0));
-    auto at = [&](double d, double b) {
+    auto at = [&](double d, double b) -> Vec2 {  // a Vec2, not a dangling expression
       const double h = std::sqrt(d * d - 0.15 * 0.15);
       return cam + h * Vec2(std::cos(pose.theta + b), std::sin(pose.theta + b));
     };
     const Vec2 p1 = at(d1, b1), p2 = at(d2, b1 + off);
-    if (free.clearance(p1) < 0.51 || free.clearance(p2) < 0.51) continue;
+    if (free.clearance(p1) < 0.51 || free.clearance(p2) < 0.51) {
+      ++rejected_clearance;
+      continue;
+    }
     std::vector<sim::SceneMarble> marbles(2);
     marbles[0].id = 0;
     marbles[0].position = p1;
@@ -426,7 +440,10 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
     int px[2] = {0, 0};
     for (int id : truth.marble_id)
       if (id >= 0) px[id]++;
-    if (px[0] < 20 || px[1] < 20) continue;  // a wall hides one of them
+    if (px[0] < 20 || px[1] < 20) {  // a wall hides one of them
+      ++rejected_hidden;
+      continue;
+    }
     ++k;
     const auto found = detector.detect(toFrame(camera, image), pose);
     int matched = 0;
@@ -442,6 +459,7 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
     counts->pairs_separated += matched == 2 && found.size() == 2;
     if (!picture.empty() && drawn < 2) drawCameraPicture(image, found, picture + std::to_string(drawn++) + ".png");
   }
+  if (std::getenv("MB_DEBUG")) std::cerr << "pairs: " << counts->pairs << " rejected clearance " << rejected_clearance << " hidden " << rejected_hidden << "\n";
 }
 
 // A scripted drive: straight steps of 0.1 m (1 m/s at 10 Hz), turning towards the most open
@@ -484,12 +502,20 @@ void scoreMap(const World& world, const FreeSpace& free, PipelineConfig config, 
   const OccupancyMap& map = pipeline.map();
   long inter = 0, uni = 0, free_inter = 0, free_uni = 0;
   cv::Mat img(map.height(), map.width(), CV_8UC3, cv::Scalar(205, 205, 205));
+  // The visited area: the cells the map knows, plus the wall cells bordering known free
+  // cells (a wall surface the map should have marked but left unknown is a miss).
+  auto known_free = [&](int col, int row) {
+    return col >= 0 && row >= 0 && col < map.width() && row < map.height() &&
+           map.classify(col, row) == 0;
+  };
   for (int row = 0; row < map.height(); ++row)
     for (int col = 0; col < map.width(); ++col) {
       const int c = map.classify(col, row);
-      if (c < 0) continue;
       const int image_row = map.height() - 1 - row;
       const bool truth_occ = world.grid.at(Pixel{col, image_row}) != Cell::kFree;
+      const bool borders = known_free(col - 1, row) || known_free(col + 1, row) ||
+                           known_free(col, row - 1) || known_free(col, row + 1);
+      if (c < 0 && !(truth_occ && borders)) continue;
       const bool pred_occ = c == 1;
       inter += pred_occ && truth_occ;
       uni += pred_occ || truth_occ;
