@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
@@ -155,7 +157,14 @@ std::vector<CameraMarble> CameraMarbleDetector::detect(const CameraFrame& frame,
       const Eigen::Vector3d centre = distance * best->axis;
       double u = 0, v = 0, radius_px = 0;
       projectCone(frame, {best->axis, beta}, &u, &v, &radius_px);
-      const double expected_outline = 2.0 * M_PI * radius_px * 0.9;
+      // Support is judged against the part of the outline inside the image.
+      int inside = 0;
+      for (int k = 0; k < 72; ++k) {
+        const double x = u + radius_px * std::cos(k * M_PI / 36),
+                     y = v + radius_px * std::sin(k * M_PI / 36);
+        inside += x > 0 && y > 0 && x < frame.width - 1 && y < frame.height - 1;
+      }
+      const double expected_outline = 2.0 * M_PI * radius_px * 0.9 * inside / 72.0;
       const bool supported =
           static_cast<double>(in.size()) >= config_.min_support * expected_outline;
       const bool on_floor =
@@ -163,6 +172,13 @@ std::vector<CameraMarble> CameraMarbleDetector::detect(const CameraFrame& frame,
       const bool duplicate =
           std::any_of(accepted_centres.begin(), accepted_centres.end(),
                       [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; });
+      if (std::getenv("MB_CAM_DEBUG")) {
+        std::fprintf(
+            stderr,
+            "cand d %.2f u %.1f v %.1f r %.1f in %zu sup %d floor %d (z %.2f) dup %d cov %.2f\n",
+            distance, u, v, radius_px, in.size(), supported, on_floor, centre.z(), duplicate,
+            coverage(mask, u, v, radius_px));
+      }
       if (!supported || !on_floor || duplicate ||
           coverage(mask, u, v, radius_px) < config_.min_coverage) {
         continue;  // its inliers stay used: they cannot seed a better cone

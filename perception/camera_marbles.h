@@ -40,8 +40,8 @@ struct CameraMarbleConfig {
   double inlier_px = 1.2;       // contour-to-cone tolerance, px
   double edge_offset_px = 0.5;  // contour pixels lie inside the true edge by about this
   int min_inliers = 8;
-  double min_support = 0.18;       // inliers / expected outline pixels
-  double min_coverage = 0.3;       // blue fraction of the fitted disc inside the image
+  double min_support = 0.18;  // inliers / expected outline pixels
+  double min_coverage = 0.1;  // blue fraction of the fitted disc in the image (walls may hide most)
   double height_tolerance = 0.06;  // m, + 4 % of the distance
   double max_distance = 30.0;      // m
   int max_per_blob = 6;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <string>
 
 #include "perception/line_fit.h"
 
@@ -48,31 +49,38 @@ double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
 
 // Fits one window and applies every acceptance test; nullopt when it is no marble arc.
 std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sensor,
-                                   const LidarMarbleConfig& config) {
+                                   const LidarMarbleConfig& config, std::string* why = nullptr) {
+  auto reject = [&](const char* reason) -> std::optional<Candidate> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
   const double section = config.sectionRadius();
   const auto kasa = fitCircleKasa(points);
-  if (!kasa) return std::nullopt;
+  if (!kasa) return reject("no Kasa fit");
   if (std::abs(kasa->radius - section) > 2.0 * config.radius_tolerance * section) {
-    return std::nullopt;  // far off: not worth refining
+    return reject("Kasa radius far off");
   }
   const Circle free = refineCircle(points, *kasa);
-  if (std::abs(free.radius - section) > config.radius_tolerance * section) return std::nullopt;
+  if (std::abs(free.radius - section) > config.radius_tolerance * section) return reject("radius");
   const Circle fixed = refineCircle(points, free, section);
-  if (fixed.rms > config.allowedRms()) return std::nullopt;
+  if (fixed.rms > config.allowedRms()) return reject("rms");
   // Curvature towards the sensor: the centre lies beyond the nearest arc point.
   double nearest = std::numeric_limits<double>::infinity();
   for (const Vec2& p : points) nearest = std::min(nearest, (p - sensor).norm());
-  if ((fixed.centre - sensor).norm() - nearest < 0.5 * section) return std::nullopt;
-  if (arcSpan(points, fixed.centre) < config.min_span) return std::nullopt;
+  if ((fixed.centre - sensor).norm() - nearest < 0.5 * section) return reject("curves away");
+  if (arcSpan(points, fixed.centre) < config.min_span) return reject("span");
   // A circle must explain the points much better than one straight line (same number of
   // parameters: a noisy piece of wall fits a 0.49 m circle nearly as well as a line) and
   // better than a corner of two lines (per degree of freedom).
   const double n = static_cast<double>(points.size());
   const Line line = fitLine(points);
-  if (fixed.rms > config.max_line_ratio * line.rms) return std::nullopt;
-  if (line.rms < config.min_line_sigmas * config.noise_sigma) return std::nullopt;
+  if (fixed.rms > config.max_line_ratio * line.rms) return reject("line fits nearly as well");
+  if (line.rms < config.min_line_sigmas * config.noise_sigma) return reject("line within noise");
   const double circle_sigma2 = fixed.rms * fixed.rms * n / (n - 2.0);
-  if (circle_sigma2 > twoLineSigma2(points)) return std::nullopt;
+  // (A circle that already explains the points to the noise level is not overruled: with
+  // few points a two-line model has almost no residual degrees of freedom.)
+  const bool within_noise = fixed.rms <= 1.2 * config.noise_sigma;
+  if (!within_noise && circle_sigma2 > twoLineSigma2(points)) return reject("corner fits better");
   Candidate c;
   c.fixed = fixed;
   c.free_radius = free.radius;
@@ -80,6 +88,15 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
 }
 
 }  // namespace
+
+std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
+                       const LidarMarbleConfig& config) {
+  std::string why = "accepted";
+  if (points.size() < static_cast<std::size_t>(std::max(3, config.min_points)))
+    return "too few points";
+  tryWindow(points, sensor, config, &why);
+  return why;
+}
 
 double LidarMarbleConfig::sectionRadius() const {
   const double dz = beam_height - sphere_radius;

@@ -16,6 +16,8 @@
 // covers just the arc passes, whatever the wall beside it does.
 #pragma once
 
+#include <span>
+#include <string>
 #include <vector>
 
 #include "perception/circle_fit.h"
@@ -32,8 +34,8 @@ struct LidarMarbleConfig {
   double min_span = 1.05;          // rad (60°), arc angle around the centre
   double max_line_ratio = 0.6;     // circle RMS must be below this fraction of a line fit's
   double min_line_sigmas = 2.5;    // ... and a line must miss the points by this many σ (RMS)
-  int min_points = 4;
-  double max_range = 10.0;  // m, from the sensor
+  int min_points = 5;              // four noisy points cannot tell a far corner from an arc
+  double max_range = 10.0;         // m, from the sensor
 
   double sectionRadius() const;
   double allowedRms() const { return rms_base + 1.5 * noise_sigma; }
@@ -56,5 +58,10 @@ struct LidarMarble {
 std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
                                             const Vec2& sensor_in_robot, const Pose2D& robot,
                                             const LidarMarbleConfig& config);
+
+// Which acceptance test a window of points (robot frame) fails, or "accepted"; for the
+// evaluation's diagnostics.
+std::string explainArc(std::span<const Vec2> points, const Vec2& sensor_in_robot,
+                       const LidarMarbleConfig& config);
 
 }  // namespace marblebot::perception

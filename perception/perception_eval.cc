@@ -20,8 +20,8 @@
 #include <random>
 #include <set>
 
-#include "common/cli.h"
 #include "common/clearance.h"
+#include "common/cli.h"
 #include "common/world.h"
 #include "perception/eval_truth.h"
 #include "perception/pipeline.h"
@@ -121,7 +121,8 @@ std::vector<sim::SceneMarble> placeMarbles(const World& world, const FreeSpace& 
   const Vec2 centre = robot.position();
   for (int k = 0, tries = 0; k < extra_near && tries < 200; ++tries) {
     const bool at_wall = k % 2 == 1;
-    auto p = free.sample(rng, at_wall ? r + 1e-3 : r + 0.05, at_wall ? r + 0.02 : 1e9, &centre, 8.0);
+    auto p =
+        free.sample(rng, at_wall ? r + 1e-3 : r + 0.05, at_wall ? r + 0.02 : 1e9, &centre, 8.0);
     if (p && fits(*p)) {
       marbles.push_back({static_cast<int>(marbles.size()), *p, r});
       ++k;
@@ -135,7 +136,7 @@ struct Counts {
   std::map<std::string, long> line_tp, line_visible, line_det, line_fp;
   // lidar marbles
   long lidar_visible = 0, lidar_found = 0, lidar_det = 0, lidar_det_ok = 0, lidar_corner_fp = 0;
-  long lidar_wall_visible = 0, lidar_wall_found = 0;
+  long lidar_wall_visible = 0, lidar_wall_found = 0, lidar_glimpsed = 0, lidar_glimpsed_found = 0;
   std::vector<double> lidar_err;
   // camera marbles
   long cam_visible = 0, cam_found = 0, cam_det = 0, cam_det_ok = 0;
@@ -308,7 +309,8 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
         double best_dr = 1e9, best_da = 1e9;
         for (const auto& [wall, hits] : truth.wall_hits) {
           const Line g = transformLine(wallLineNormalForm(world.grid, wall), to_robot);
-          if (std::abs(angleDiff(l.alpha, g.alpha)) < 0.1 && std::abs(l.r - g.r) < std::abs(best_dr))
+          if (std::abs(angleDiff(l.alpha, g.alpha)) < 0.1 &&
+              std::abs(l.r - g.r) < std::abs(best_dr))
             best_dr = l.r - g.r, best_da = angleDiff(l.alpha, g.alpha);
         }
         std::cerr << name << " FP r " << w.r << " a " << w.alpha << " n " << l.npoints << " len "
@@ -333,10 +335,29 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
     if (it == truth.marble_beams.end() || it->second < 3) continue;
     if ((m.position - pose.position()).norm() > 8.0) continue;
     const bool at_wall = free.clearance(m.position) < m.radius + 0.03;
+    // Visible: at least 5 noise-free beams on it (the detector's minimum); marbles showing
+    // only 3 or 4 beams are counted separately.
+    const double best_any = [&] {
+      double b = 1e9;
+      for (const auto& d : result.marbles) b = std::min(b, (d.world - m.position).norm());
+      return b;
+    }();
+    counts->lidar_glimpsed++;
+    counts->lidar_glimpsed_found += best_any < gate;
+    if (it->second < 5) continue;
     counts->lidar_visible++;
     counts->lidar_wall_visible += at_wall;
     double best = 1e9;
     for (const auto& d : result.marbles) best = std::min(best, (d.world - m.position).norm());
+    if (best >= gate && std::getenv("MB_DEBUG")) {
+      // The noisy points on this marble, and why the detector refused them.
+      std::vector<Vec2> arc;
+      for (const ScanPoint& p : scanPoints(scan, pose))
+        if (std::abs((p.world - m.position).norm() - 0.49) < 0.1) arc.push_back(p.robot);
+      std::cerr << "lidar miss: range " << (m.position - pose.position()).norm() << " beams "
+                << it->second << " at_wall " << at_wall << " nearest det " << best << " points "
+                << arc.size() << ": " << explainArc(arc, scan.mount, config.lidar) << "\n";
+    }
     if (best < gate) {
       counts->lidar_found++;
       counts->lidar_wall_found += at_wall;
@@ -353,6 +374,10 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
       double corner = 1e9;
       for (const Vec2& c : corners) corner = std::min(corner, (c - d.world).norm());
       if (corner < 1.0) counts->lidar_corner_fp++;
+      if (std::getenv("MB_DEBUG"))
+        std::cerr << "lidar FP: range " << d.range << " n " << d.npoints << " rms " << d.rms
+                  << " radius " << d.section_radius << " corner " << corner << " nearest marble "
+                  << best << "\n";
     }
   }
 
@@ -378,6 +403,12 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
       if ((d.world - m.position).norm() < g &&
           (!best || (d.world - m.position).norm() < (best->world - m.position).norm()))
         best = &d;
+    if (!best && std::getenv("MB_DEBUG")) {
+      std::cerr << "camera miss: dist " << dist << " pixels " << pixels[m.id] << " found "
+                << found.size() << "\n";
+      static int k = 0;
+      drawCameraPicture(image, found, "/tmp/peval/miss" + std::to_string(k++) + ".png");
+    }
     if (best) {
       counts->cam_found++;
       counts->cam_band[band].second++;
@@ -394,7 +425,8 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
     counts->cam_det_ok += ok;
   }
   if (!picture_stem.empty()) {
-    drawScanPicture(world, pose, scan, sm_lines, result.marbles, marbles, picture_stem + "_scan.png");
+    drawScanPicture(world, pose, scan, sm_lines, result.marbles, marbles,
+                    picture_stem + "_scan.png");
     drawCameraPicture(image, found, picture_stem + "_camera.png");
   }
 }
@@ -457,9 +489,12 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
     }
     counts->pairs++;
     counts->pairs_separated += matched == 2 && found.size() == 2;
-    if (!picture.empty() && drawn < 2) drawCameraPicture(image, found, picture + std::to_string(drawn++) + ".png");
+    if (!picture.empty() && drawn < 2)
+      drawCameraPicture(image, found, picture + std::to_string(drawn++) + ".png");
   }
-  if (std::getenv("MB_DEBUG")) std::cerr << "pairs: " << counts->pairs << " rejected clearance " << rejected_clearance << " hidden " << rejected_hidden << "\n";
+  if (std::getenv("MB_DEBUG"))
+    std::cerr << "pairs: " << counts->pairs << " rejected clearance " << rejected_clearance
+              << " hidden " << rejected_hidden << "\n";
 }
 
 // A scripted drive: straight steps of 0.1 m (1 m/s at 10 Hz), turning towards the most open
@@ -496,8 +531,10 @@ void scoreMap(const World& world, const FreeSpace& free, PipelineConfig config, 
     Pose2D next = pose;
     next.x += 0.1 * std::cos(pose.theta);
     next.y += 0.1 * std::sin(pose.theta);
-    if (free.clearance(next.position()) > 0.35) pose = next;
-    else pose.theta = wrapAngle(pose.theta + M_PI / 2);
+    if (free.clearance(next.position()) > 0.35)
+      pose = next;
+    else
+      pose.theta = wrapAngle(pose.theta + M_PI / 2);
   }
   const OccupancyMap& map = pipeline.map();
   long inter = 0, uni = 0, free_inter = 0, free_uni = 0;
@@ -521,8 +558,9 @@ void scoreMap(const World& world, const FreeSpace& free, PipelineConfig config, 
       uni += pred_occ || truth_occ;
       free_inter += !pred_occ && !truth_occ;
       free_uni += !pred_occ || !truth_occ;
-      img.at<cv::Vec3b>(image_row, col) = pred_occ ? (truth_occ ? cv::Vec3b(0, 0, 0) : cv::Vec3b(0, 0, 255))
-                                                   : (truth_occ ? cv::Vec3b(255, 0, 255) : cv::Vec3b(254, 254, 254));
+      img.at<cv::Vec3b>(image_row, col) =
+          pred_occ ? (truth_occ ? cv::Vec3b(0, 0, 0) : cv::Vec3b(0, 0, 255))
+                   : (truth_occ ? cv::Vec3b(255, 0, 255) : cv::Vec3b(254, 254, 254));
     }
   counts->map_iou = uni ? double(inter) / uni : NAN;
   counts->map_free_iou = free_uni ? double(free_inter) / free_uni : NAN;
@@ -556,7 +594,8 @@ int main(int argc, char** argv) {
     std::cout << "world " << world.name << ", " << o.poses << " poses per noise level, seed "
               << o.seed << "\n";
     std::cout << std::left << std::setw(34) << "metric";
-    for (double s : o.noises) std::cout << std::setw(12) << ("sigma=" + std::to_string(s).substr(0, 4));
+    for (double s : o.noises)
+      std::cout << std::setw(12) << ("sigma=" + std::to_string(s).substr(0, 4));
     std::cout << "\n";
     std::vector<std::vector<std::pair<std::string, double>>> table;
     for (double noise : o.noises) {
@@ -581,8 +620,9 @@ int main(int argc, char** argv) {
       scorePairs(world, free, config, pair_rng, std::max(50, o.poses / 2), &counts,
                  noise == o.noises.front() ? o.out_dir + "/pair" : "");
       std::mt19937_64 drive_rng(o.seed + 11);
-      scoreMap(world, free, config, noise, drive_rng, o.drive_steps, &counts,
-               o.out_dir + "/map_sigma" + std::to_string(int(std::lround(noise * 1000))) + "mm.png");
+      scoreMap(
+          world, free, config, noise, drive_rng, o.drive_steps, &counts,
+          o.out_dir + "/map_sigma" + std::to_string(int(std::lround(noise * 1000))) + "mm.png");
 
       std::vector<std::pair<std::string, double>> rows;
       for (const std::string name : {"incremental", "split_and_merge"}) {
@@ -592,29 +632,41 @@ int main(int argc, char** argv) {
                         double(counts.line_fp[name]) / std::max(1L, counts.line_det[name])});
       }
       rows.push_back({"lidar marbles visible (<=8 m)", double(counts.lidar_visible)});
-      rows.push_back({"lidar recall", double(counts.lidar_found) / std::max(1L, counts.lidar_visible)});
-      rows.push_back({"lidar recall at walls", double(counts.lidar_wall_found) / std::max(1L, counts.lidar_wall_visible)});
-      rows.push_back({"lidar precision", double(counts.lidar_det_ok) / std::max(1L, counts.lidar_det)});
+      rows.push_back({"lidar recall incl. 3-4 beam glimpses",
+                      double(counts.lidar_glimpsed_found) / std::max(1L, counts.lidar_glimpsed)});
+      rows.push_back(
+          {"lidar recall", double(counts.lidar_found) / std::max(1L, counts.lidar_visible)});
+      rows.push_back({"lidar recall at walls",
+                      double(counts.lidar_wall_found) / std::max(1L, counts.lidar_wall_visible)});
+      rows.push_back(
+          {"lidar precision", double(counts.lidar_det_ok) / std::max(1L, counts.lidar_det)});
       rows.push_back({"lidar corner detections", double(counts.lidar_corner_fp)});
       rows.push_back({"lidar median position error m", median(counts.lidar_err)});
       rows.push_back({"camera marbles visible (<=10 m)", double(counts.cam_visible)});
-      rows.push_back({"camera recall", double(counts.cam_found) / std::max(1L, counts.cam_visible)});
-      rows.push_back({"camera precision", double(counts.cam_det_ok) / std::max(1L, counts.cam_det)});
+      rows.push_back(
+          {"camera recall", double(counts.cam_found) / std::max(1L, counts.cam_visible)});
+      rows.push_back(
+          {"camera precision", double(counts.cam_det_ok) / std::max(1L, counts.cam_det)});
       rows.push_back({"camera median range error", median(counts.cam_range_err)});
       for (int band = 0; band < 5; ++band) {
         const auto [vis, fnd] = counts.cam_band[band];
-        rows.push_back({"camera recall " + std::to_string(2 * band) + "-" + std::to_string(2 * band + 2) + " m",
+        rows.push_back({"camera recall " + std::to_string(2 * band) + "-" +
+                            std::to_string(2 * band + 2) + " m",
                         vis ? double(fnd) / vis : NAN});
       }
-      rows.push_back({"camera pairs separated", double(counts.pairs_separated) / std::max(1L, counts.pairs)});
+      rows.push_back(
+          {"camera pairs separated", double(counts.pairs_separated) / std::max(1L, counts.pairs)});
       rows.push_back({"camera pairs", double(counts.pairs)});
       rows.push_back({"map IoU occupied (visited)", counts.map_iou});
       rows.push_back({"map IoU free (visited)", counts.map_free_iou});
       for (const auto& [metric, value] : rows) {
         csv << noise << ',' << metric << ',' << value << '\n';
         if (o.json) {
-          std::cout << nlohmann::json{{"metric", metric}, {"value", value}, {"unit", "ratio"},
-                                      {"noise_sigma", noise}}.dump()
+          std::cout << nlohmann::json{{"metric", metric},
+                                      {"value", value},
+                                      {"unit", "ratio"},
+                                      {"noise_sigma", noise}}
+                           .dump()
                     << '\n';
         }
       }
@@ -622,7 +674,8 @@ int main(int argc, char** argv) {
     }
     for (std::size_t r = 0; r < table.front().size(); ++r) {
       std::cout << std::left << std::setw(34) << table.front()[r].first;
-      for (const auto& col : table) std::cout << std::setw(12) << std::setprecision(4) << col[r].second;
+      for (const auto& col : table)
+        std::cout << std::setw(12) << std::setprecision(4) << col[r].second;
       std::cout << "\n";
     }
     std::cout << "CSV and pictures in " << o.out_dir << "\n";
