@@ -75,11 +75,16 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   const double n = static_cast<double>(points.size());
   const Line line = fitLine(points);
   if (fixed.rms > config.max_line_ratio * line.rms) return reject("line fits nearly as well");
-  if (line.rms < config.min_line_sigmas * config.noise_sigma) return reject("line within noise");
+  if (line.rms < config.min_line_sigmas * config.noise_sigma) {
+    if (why)
+      *why = "line within noise (line rms " + std::to_string(line.rms) + ", circle " +
+             std::to_string(fixed.rms) + ")";
+    return std::nullopt;
+  }
   const double circle_sigma2 = fixed.rms * fixed.rms * n / (n - 2.0);
-  // (A circle that already explains the points to the noise level is not overruled: with
-  // few points a two-line model has almost no residual degrees of freedom.)
-  const bool within_noise = fixed.rms <= 1.2 * config.noise_sigma;
+  // With six points or fewer a two-line model has almost no residual degrees of freedom:
+  // there a circle that explains the points well inside the noise is not overruled.
+  const bool within_noise = points.size() <= 6 && fixed.rms <= 0.8 * config.noise_sigma;
   if (!within_noise && circle_sigma2 > twoLineSigma2(points)) return reject("corner fits better");
   Candidate c;
   c.fixed = fixed;

@@ -31,9 +31,9 @@ struct LidarMarbleConfig {
   double noise_sigma = 0.01;       // m, expected range noise
   double radius_tolerance = 0.25;  // free-fit radius within ±25 % of the section radius
   double rms_base = 0.012;         // m; allowed RMS = rms_base + 1.5 × noise_sigma
-  double min_span = 1.05;          // rad (60°), arc angle around the centre
+  double min_span = 0.8;           // rad (46°), arc angle around the centre
   double max_line_ratio = 0.6;     // circle RMS must be below this fraction of a line fit's
-  double min_line_sigmas = 2.5;    // ... and a line must miss the points by this many σ (RMS)
+  double min_line_sigmas = 1.5;    // ... and a line must miss the points by this many σ (RMS)
   int min_points = 5;              // four noisy points cannot tell a far corner from an arc
   double max_range = 10.0;         // m, from the sensor
 

@@ -13,8 +13,10 @@ std::vector<Vec2> robotPoints(const Segment& segment) {
 }
 
 bool acceptLine(const Line& line, const LineConfig& config) {
+  const double alpha_sigma =
+      line.spread > 0.0 ? std::max(line.rms, config.noise_sigma) / line.spread : INFINITY;
   return line.npoints >= config.min_points && line.length() >= config.min_length &&
-         line.rms <= config.distanceTolerance();
+         line.rms <= config.distanceTolerance() && alpha_sigma <= config.max_alpha_sigma;
 }
 
 double directionDiff(double alpha_a, double alpha_b) {

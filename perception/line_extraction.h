@@ -18,6 +18,9 @@ struct LineConfig {
   int min_points = 5;            // a reported line has at least this many points
   double min_length = 0.25;      // m
   double merge_alpha = 0.035;    // rad, split-and-merge: neighbours closer than this may merge
+  // A line is reported only when its direction is known to this standard error
+  // (max(rms, noise) / sqrt(Σu²)): short lines of few noisy points are guesses.
+  double max_alpha_sigma = 0.02;  // rad (1.15°)
 
   double distanceTolerance() const { return distance_base + distance_sigmas * noise_sigma; }
 };

@@ -51,6 +51,7 @@ Line LineAccumulator::fit() const {
   const double root = std::sqrt((sxx - syy) * (sxx - syy) + 4.0 * sxy * sxy);
   const double ss = std::max(0.0, 0.5 * (sxx + syy - root));
   line.rms = std::sqrt(ss / n);
+  line.spread = std::sqrt(0.5 * (sxx + syy + root));
   return line;
 }
 

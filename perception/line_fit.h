@@ -20,7 +20,8 @@ struct Line {
   Vec2 p0 = Vec2::Zero();  // endpoints: first and last support point projected on the line
   Vec2 p1 = Vec2::Zero();
   int npoints = 0;
-  double rms = 0.0;  // RMS orthogonal residual, m
+  double rms = 0.0;     // RMS orthogonal residual, m
+  double spread = 0.0;  // sqrt(Σu²), u the positions along the line from the centroid, m
 
   Vec2 normal() const;
   double length() const { return (p1 - p0).norm(); }
