@@ -16,3 +16,10 @@ marblebot_library(marblebot_perception_eval SOURCES eval_truth.cc DEPS marblebot
 marblebot_executable(marblebot-perception-eval
   SOURCES perception_eval.cc
   DEPS marblebot_perception_eval marblebot_sim_sensors CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Google Benchmark of each algorithm on simulator-rendered data (run from the source root).
+marblebot_executable(marblebot-bench-perception
+  SOURCES perception_bench.cc
+  DEPS marblebot_perception marblebot_sim_sensors benchmark::benchmark)
+target_compile_definitions(marblebot-bench-perception PRIVATE
+  MARBLEBOT_WORLD="${CMAKE_SOURCE_DIR}/worlds/bigworld.yaml")

@@ -1,5 +1,6 @@
 #include "perception/lidar_marbles.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <span>
@@ -47,18 +48,66 @@ double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
   return std::abs(angleDiff(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x())));
 }
 
+// Running sums over a segment for Kåsa fits of any window in O(1): the normal equations
+// of x² + y² + D x + E y + F = 0 need Σx, Σy, Σx², Σxy, Σy², Σxz, Σyz, Σz (z = x² + y²).
+// Coordinates are relative to the segment's first point, so the sums stay well scaled.
+class KasaSums {
+ public:
+  explicit KasaSums(std::span<const Vec2> points)
+      : origin_(points.empty() ? Vec2::Zero() : points[0]) {
+    prefix_.assign(points.size() + 1, Row::Zero());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2 d = points[i] - origin_;
+      const double x = d.x(), y = d.y(), z = x * x + y * y;
+      Row r;
+      r << x, y, x * x, x * y, y * y, x * z, y * z, z;
+      prefix_[i + 1] = prefix_[i] + r;
+    }
+  }
+  // The Kåsa circle of points [begin, end), or nullopt when degenerate.
+  std::optional<Circle> fit(std::size_t begin, std::size_t end) const {
+    const Row s = prefix_[end] - prefix_[begin];
+    const double n = static_cast<double>(end - begin);
+    Eigen::Matrix3d a;
+    a << s(2), s(3), s(0), s(3), s(4), s(1), s(0), s(1), n;
+    const Eigen::Vector3d b(-s(5), -s(6), -s(7));
+    const Eigen::Vector3d sol = a.ldlt().solve(b);
+    if (!sol.allFinite()) return std::nullopt;
+    const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
+    const double r2 = centre.squaredNorm() - sol(2);
+    if (!(r2 > 0.0)) return std::nullopt;
+    Circle c;
+    c.centre = centre + origin_;
+    c.radius = std::sqrt(r2);
+    return c;
+  }
+
+ private:
+  using Row = Eigen::Matrix<double, 8, 1>;
+  Vec2 origin_;
+  std::vector<Row> prefix_;
+};
+
 // Fits one window and applies every acceptance test; nullopt when it is no marble arc.
+// `kasa` is the window's algebraic fit when the caller has it already.
 std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sensor,
-                                   const LidarMarbleConfig& config, std::string* why = nullptr) {
+                                   const LidarMarbleConfig& config, std::string* why = nullptr,
+                                   std::optional<Circle> kasa_given = std::nullopt) {
   auto reject = [&](const char* reason) -> std::optional<Candidate> {
     if (why) *why = reason;
     return std::nullopt;
   };
   const double section = config.sectionRadius();
-  const auto kasa = fitCircleKasa(points);
+  const auto kasa = kasa_given ? kasa_given : fitCircleKasa(points);
   if (!kasa) return reject("no Kasa fit");
   if (std::abs(kasa->radius - section) > 2.0 * config.radius_tolerance * section) {
     return reject("Kasa radius far off");
+  }
+  // Cheap tests on the algebraic circle first: it must bulge towards the sensor.
+  {
+    double near = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : points) near = std::min(near, (p - sensor).norm());
+    if ((kasa->centre - sensor).norm() - near < 0.25 * section) return reject("curves away");
   }
   const Circle free = refineCircle(points, *kasa);
   if (std::abs(free.radius - section) > config.radius_tolerance * section) return reject("radius");
@@ -120,18 +169,26 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
     points.clear();
     for (const ScanPoint& p : segments[s]) points.push_back(p.robot);
     const std::size_t n = points.size();
+    const KasaSums sums(points);
+    const double kasa_tolerance = 2.0 * config.radius_tolerance * section;
     for (std::size_t i = 0; i + min_points <= n; ++i) {
       if ((points[i] - sensor_in_robot).norm() > config.max_range) continue;
       std::size_t end = i + 1;
       while (end < n && (points[end] - points[i]).norm() <= max_chord) ++end;
       // The longest window from i that is a marble arc.
       for (std::size_t e = end; e >= i + min_points; --e) {
+        // The O(1) algebraic fit screens out almost every window before any refinement.
+        const auto kasa = sums.fit(i, e);
+        if (!kasa || std::abs(kasa->radius - section) > kasa_tolerance) continue;
         const auto window = std::span<const Vec2>(points).subspan(i, e - i);
-        if (auto c = tryWindow(window, sensor_in_robot, config)) {
+        if (auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa)) {
           c->segment = s;
           c->begin = i;
           c->end = e;
           candidates.push_back(*c);
+          // Starts inside this arc give only its sub-windows; a touching neighbour may
+          // share the last two beams.
+          if (e >= 3) i = std::max(i, e - 3);
           break;
         }
       }

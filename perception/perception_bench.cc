@@ -1,0 +1,165 @@
+// marblebot-bench-perception: Google Benchmark of the perception algorithms on sensor data
+// rendered by the simulator's sensor code in the project's bigworld (σ = 0.01 m lidar
+// noise): each line algorithm per 200-beam scan, lidar marble detection per scan, camera
+// marble detection per 320 × 240 frame. A fixed set of 64 poses, cycled.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "common/world.h"
+#include "perception/incremental_lines.h"
+#include "perception/lidar_marbles.h"
+#include "perception/pipeline.h"
+#include "perception/split_and_merge.h"
+#include "sim/camera.h"
+#include "sim/lidar.h"
+
+#ifndef MARBLEBOT_WORLD
+#define MARBLEBOT_WORLD "worlds/bigworld.yaml"
+#endif
+
+namespace {
+
+using namespace marblebot;
+using namespace marblebot::perception;
+
+struct Data {
+  World world;
+  std::vector<Scan> scans;
+  std::vector<std::vector<Segment>> segments;
+  std::vector<sim::RgbImage> images;
+  std::vector<Pose2D> poses;
+  sim::CameraConfig camera;
+};
+
+const Data& data() {
+  static const Data d = [] {
+    Data out;
+    out.world = loadWorld(MARBLEBOT_WORLD);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const GridMap& g = out.world.grid;
+    sim::Scene scene;
+    scene.walls = &g;
+    scene.wall_height = out.world.wall_height;
+    sim::LidarConfig lidar;
+    lidar.noise_sigma = 0.01;
+    while (out.poses.size() < 64) {
+      const Vec2 p(g.origin().x() + u(rng) * g.widthMetres(),
+                   g.origin().y() + u(rng) * g.heightMetres());
+      if (!g.isFree(p)) continue;
+      const Pose2D pose{p.x(), p.y(), 2 * M_PI * u(rng)};
+      // Two marbles ahead, so the detectors have work.
+      scene.marbles.clear();
+      for (int k = 0; k < 2; ++k) {
+        const Vec2 m = toParent(pose, Vec2(2.0 + 3.0 * k, k ? 1.0 : -0.5));
+        if (g.isFree(m)) scene.marbles.push_back({k, m, 0.5});
+      }
+      std::vector<float> ranges;
+      sim::castScan(scene, pose, lidar, &rng, &ranges);
+      Scan scan;
+      scan.angle_min = lidar.angle_min;
+      scan.angle_increment = lidar.angleIncrement();
+      scan.range_min = lidar.range_min;
+      scan.range_max = lidar.range_max;
+      scan.mount = Vec2(lidar.mount_x, 0.0);
+      scan.ranges = ranges;
+      out.segments.push_back(splitSegments(scanPoints(scan, pose), scan.angle_increment));
+      out.scans.push_back(std::move(scan));
+      sim::RgbImage image;
+      sim::renderCamera(scene, pose, out.camera, &image);
+      out.images.push_back(std::move(image));
+      out.poses.push_back(pose);
+    }
+    return out;
+  }();
+  return d;
+}
+
+void BM_Preprocess(benchmark::State& state) {
+  const Data& d = data();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& scan = d.scans[i++ % d.scans.size()];
+    auto segments =
+        splitSegments(scanPoints(scan, d.poses[i % d.poses.size()]), scan.angle_increment);
+    benchmark::DoNotOptimize(segments);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <class Extract>
+void runLines(benchmark::State& state, Extract extract) {
+  const Data& d = data();
+  LineConfig config;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto lines = extract(d.segments[i++ % d.segments.size()], config);
+    benchmark::DoNotOptimize(lines);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_IncrementalLines(benchmark::State& state) {
+  runLines(state, [](const auto& s, const auto& c) { return incrementalLines(s, c); });
+}
+void BM_SplitAndMerge(benchmark::State& state) {
+  runLines(state, [](const auto& s, const auto& c) { return splitAndMerge(s, c); });
+}
+
+void BM_LidarMarbles(benchmark::State& state) {
+  const Data& d = data();
+  LidarMarbleConfig config;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % d.segments.size();
+    auto marbles = detectLidarMarbles(d.segments[k], d.scans[k].mount, d.poses[k], config);
+    benchmark::DoNotOptimize(marbles);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_CameraMarbles(benchmark::State& state) {
+  const Data& d = data();
+  CameraMarbleDetector detector;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % d.images.size();
+    const auto& image = d.images[k];
+    CameraFrame f;
+    f.width = image.width;
+    f.height = image.height;
+    f.row_stride = 3 * image.width;
+    f.fx = d.camera.fx();
+    f.fy = d.camera.fy();
+    f.cx = d.camera.cx();
+    f.cy = d.camera.cy();
+    f.rgb = image.rgb.data();
+    auto marbles = detector.detect(f, d.poses[k]);
+    benchmark::DoNotOptimize(marbles);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_FullScanPipeline(benchmark::State& state) {
+  const Data& d = data();
+  Pipeline pipeline;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i % d.scans.size();
+    auto result = pipeline.processScan(static_cast<std::int64_t>(i++), d.scans[k], d.poses[k]);
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK(BM_Preprocess);
+BENCHMARK(BM_IncrementalLines);
+BENCHMARK(BM_SplitAndMerge);
+BENCHMARK(BM_LidarMarbles);
+BENCHMARK(BM_CameraMarbles)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullScanPipeline)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
