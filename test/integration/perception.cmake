@@ -10,3 +10,8 @@ marblebot_warnings(perception_probe)
 marblebot_integration_test(integration.perception_node TIMEOUT 60 COMMAND
   ${CMAKE_CURRENT_SOURCE_DIR}/perception_node.sh $<TARGET_FILE:marblebot-perception>
   $<TARGET_FILE:perception_probe> ${CMAKE_SOURCE_DIR}/worlds/smallworld.yaml)
+
+# Record a live session with lcm-logger, replay it with lcm-logplayer: same detections.
+marblebot_integration_test(integration.perception_replay TIMEOUT 90 COMMAND
+  ${CMAKE_CURRENT_SOURCE_DIR}/perception_replay.sh $<TARGET_FILE:marblebot-perception>
+  $<TARGET_FILE:perception_probe>)

@@ -81,10 +81,19 @@ int main(int argc, char** argv) {
   CLI::App app{"Publishes synthetic sensor ticks to marblebot-perception and checks its answers."};
   std::string url;
   int ticks = 5;
+  std::string mode = "live";
   app.add_option("--ticks", ticks, "good ticks to send");
+  app.add_option("--mode", mode,
+                 "live: publish and check answers (and bad input); ping: publish one "
+                 "PROBE_PING and exit; listen: only check the answers to --ticks ticks")
+      ->check(CLI::IsMember({"live", "ping", "listen"}));
   addLcmUrlOption(app, url);
   return runMain("perception_probe", app, argc, argv, [&] {
     LcmNode node("perception_probe", resolveLcmUrl(url));
+    if (mode == "ping") {
+      node.publish("PROBE_PING", poseMessage(0));
+      return 0;
+    }
     std::int64_t lines_tick = -1, fused_tick = -1, camera_tick = -1;
     bool lines_ok = true, lidar_ok = true, camera_ok = true;
     std::set<int> fused_ids;
@@ -114,6 +123,22 @@ int main(int argc, char** argv) {
       if (h.node == "marblebot-perception") dropped = h.dropped;
     });
 
+    if (mode == "listen") {
+      // Answers to a replayed log: wait (bounded) for the last tick's MARBLES.
+      // The node or this listener may start during the first playback: wait (bounded) until
+      // the answers show the whole story, the log being replayed meanwhile.
+      for (int k = 0; k < 6000 && (fused_tick < ticks - 1 || fused_ids.empty() || camera_tick < 0);
+           ++k) {
+        node.spinOnce(10);
+      }
+      std::cout << "perception_probe listen: lines " << lines_ok << ", lidar " << lidar_ok
+                << ", camera " << camera_ok << " (last " << camera_tick << "), fused ids "
+                << fused_ids.size() << ", last tick " << fused_tick << '\n';
+      return lines_ok && lidar_ok && camera_ok && camera_tick >= 0 && fused_ids.size() == 1 &&
+                     fused_tick >= ticks - 1
+                 ? 0
+                 : 1;
+    }
     for (std::int64_t tick = 0; tick < ticks; ++tick) {
       for (int attempt = 0; attempt < 200 && (fused_tick < tick || camera_tick < tick); ++attempt) {
         node.publish("CAMERA", imageMessage(tick));
