@@ -3,8 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
@@ -172,13 +170,6 @@ std::vector<CameraMarble> CameraMarbleDetector::detect(const CameraFrame& frame,
       const bool duplicate =
           std::any_of(accepted_centres.begin(), accepted_centres.end(),
                       [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; });
-      if (std::getenv("MB_CAM_DEBUG")) {
-        std::fprintf(
-            stderr,
-            "cand d %.2f u %.1f v %.1f r %.1f in %zu sup %d floor %d (z %.2f) dup %d cov %.2f\n",
-            distance, u, v, radius_px, in.size(), supported, on_floor, centre.z(), duplicate,
-            coverage(mask, u, v, radius_px));
-      }
       if (!supported || !on_floor || duplicate ||
           coverage(mask, u, v, radius_px) < config_.min_coverage) {
         continue;  // its inliers stay used: they cannot seed a better cone

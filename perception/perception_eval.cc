@@ -34,6 +34,8 @@ using namespace marblebot;
 using namespace marblebot::perception;
 
 constexpr double kDeg = M_PI / 180.0;
+bool g_diagnose = false;  // --diagnose: why each miss and false positive happened (stderr)
+std::string g_out_dir;
 
 struct Options {
   std::string world = "worlds/bigworld.yaml";
@@ -305,7 +307,7 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
       }
       counts->line_det[name]++;
       if (!any) counts->line_fp[name]++;
-      if (!any && std::getenv("MB_DEBUG")) {
+      if (!any && g_diagnose) {
         double best_dr = 1e9, best_da = 1e9;
         for (const auto& [wall, hits] : truth.wall_hits) {
           const Line g = transformLine(wallLineNormalForm(world.grid, wall), to_robot);
@@ -349,7 +351,7 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
     counts->lidar_wall_visible += at_wall;
     double best = 1e9;
     for (const auto& d : result.marbles) best = std::min(best, (d.world - m.position).norm());
-    if (best >= gate && std::getenv("MB_DEBUG")) {
+    if (best >= gate && g_diagnose) {
       // The noisy points on this marble, and why the detector refused them.
       std::vector<Vec2> arc;
       for (const ScanPoint& p : scanPoints(scan, pose))
@@ -374,7 +376,7 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
       double corner = 1e9;
       for (const Vec2& c : corners) corner = std::min(corner, (c - d.world).norm());
       if (corner < 1.0) counts->lidar_corner_fp++;
-      if (std::getenv("MB_DEBUG"))
+      if (g_diagnose)
         std::cerr << "lidar FP: range " << d.range << " n " << d.npoints << " rms " << d.rms
                   << " radius " << d.section_radius << " corner " << corner << " nearest marble "
                   << best << "\n";
@@ -403,11 +405,11 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
       if ((d.world - m.position).norm() < g &&
           (!best || (d.world - m.position).norm() < (best->world - m.position).norm()))
         best = &d;
-    if (!best && std::getenv("MB_DEBUG")) {
+    if (!best && g_diagnose) {
       std::cerr << "camera miss: dist " << dist << " pixels " << pixels[m.id] << " found "
                 << found.size() << "\n";
       static int k = 0;
-      drawCameraPicture(image, found, "/tmp/peval/miss" + std::to_string(k++) + ".png");
+      drawCameraPicture(image, found, g_out_dir + "/camera_miss" + std::to_string(k++) + ".png");
     }
     if (best) {
       counts->cam_found++;
@@ -492,7 +494,7 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
     if (!picture.empty() && drawn < 2)
       drawCameraPicture(image, found, picture + std::to_string(drawn++) + ".png");
   }
-  if (std::getenv("MB_DEBUG"))
+  if (g_diagnose)
     std::cerr << "pairs: " << counts->pairs << " rejected clearance " << rejected_clearance
               << " hidden " << rejected_hidden << "\n";
 }
@@ -584,7 +586,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--drive-steps", o.drive_steps, "scans of the scripted drive for the map");
   app.add_flag("--json", o.json, "print one JSON object per metric");
+  app.add_flag("--diagnose", g_diagnose,
+               "log every missed marble / false detection / false line with its reason to stderr, "
+               "and save camera misses as PNGs");
   return runMain("marblebot-perception-eval", app, argc, argv, [&] {
+    g_out_dir = o.out_dir;
     const World world = loadWorld(o.world);
     const FreeSpace free(world);
     const std::vector<Vec2> corners = wallCorners(world.grid);
