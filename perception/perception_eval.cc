@@ -104,20 +104,34 @@ std::vector<sim::SceneMarble> placeMarbles(const World& world, const FreeSpace& 
     return true;
   };
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto& weights = world.marbles.spawn_weights;
-  double max_w = 0.0;
-  for (const auto& [label, w] : weights) max_w = std::max(max_w, w);
+  // As the simulator's spawner: a room drawn by its weight (per room, not per m²), then a
+  // free cell of that room with room for the marble (uniform over free space without weights).
+  static const auto pools = [&] {
+    std::map<int, std::vector<Vec2>> by_label;
+    const auto& weights = world.marbles.spawn_weights;
+    for (int row = 0; row < world.grid.height(); ++row)
+      for (int col = 0; col < world.grid.width(); ++col) {
+        const Vec2 c = world.grid.pixelCentre(Pixel{col, row});
+        if (!world.grid.isFree(c) || free.clearance(c) < r + 1e-3) continue;
+        const int label = weights.empty() ? 0 : world.rooms.labelAt(Pixel{col, row});
+        if (!weights.empty() && (!weights.count(label) || weights.at(label) <= 0)) continue;
+        by_label[label].push_back(c);
+      }
+    std::vector<std::pair<double, std::vector<Vec2>>> out;
+    for (auto& [label, cells] : by_label)
+      out.push_back({weights.empty() ? 1.0 : weights.at(label), std::move(cells)});
+    return out;
+  }();
+  double total = 0.0;
+  for (const auto& pool : pools) total += pool.first;
   for (int tries = 0; static_cast<int>(marbles.size()) < world.marbles.count && tries < 100000;
        ++tries) {
-    auto p = free.sample(rng, r + 1e-3, 1e9);
-    if (!p) break;
-    if (!weights.empty()) {
-      // Rejection by room weight per area is not the per-room rule; pick the room first.
-      const int label = world.roomAt(*p);
-      const auto it = weights.find(label);
-      if (it == weights.end() || u(rng) > it->second / max_w) continue;
-    }
-    if (fits(*p)) marbles.push_back({static_cast<int>(marbles.size()), *p, r});
+    double pick = u(rng) * total;
+    std::size_t k = 0;
+    while (k + 1 < pools.size() && pick > pools[k].first) pick -= pools[k++].first;
+    const auto& cells = pools[k].second;
+    const Vec2 p = cells[static_cast<std::size_t>(u(rng) * cells.size()) % cells.size()];
+    if (fits(p)) marbles.push_back({static_cast<int>(marbles.size()), p, r});
   }
   // Near the robot, within 8 m: half in the open, half against a wall.
   const Vec2 centre = robot.position();
