@@ -1,0 +1,243 @@
+#include "perception/lidar_marbles.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <string>
+
+#include "perception/line_fit.h"
+
+namespace marblebot::perception {
+namespace {
+
+struct Candidate {
+  std::size_t segment = 0;
+  std::size_t begin = 0;  // window [begin, end) of the segment
+  std::size_t end = 0;
+  Circle fixed;  // centre from the fixed-radius fit
+  double free_radius = 0.0;
+};
+
+// SSE of the best two-line model (split at the point farthest from the chord), per
+// degree of freedom; +inf when the window is too short to tell.
+double twoLineSigma2(std::span<const Vec2> points) {
+  const std::size_t n = points.size();
+  if (n < 5) return std::numeric_limits<double>::infinity();
+  const Vec2 a = points.front(), dir = (points.back() - a).normalized();
+  std::size_t k = 1;
+  double best = -1.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 d = points[i] - a;
+    const double dist = std::abs(dir.x() * d.y() - dir.y() * d.x());
+    if (dist > best) best = dist, k = i;
+  }
+  auto sse = [](std::span<const Vec2> part) {
+    if (part.size() < 3) return 0.0;
+    const Line line = fitLine(part);
+    return line.rms * line.rms * static_cast<double>(part.size());
+  };
+  // The corner point may belong to either line: take the better split.
+  const double with_first = sse(points.subspan(0, k + 1)) + sse(points.subspan(k + 1));
+  const double with_second = sse(points.subspan(0, k)) + sse(points.subspan(k));
+  return std::min(with_first, with_second) / static_cast<double>(n - 4);
+}
+
+double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
+  const Vec2 a = points.front() - centre, b = points.back() - centre;
+  return std::abs(angleDiff(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x())));
+}
+
+// Running sums over a segment for Kåsa fits of any window in O(1): the normal equations
+// of x² + y² + D x + E y + F = 0 need Σx, Σy, Σx², Σxy, Σy², Σxz, Σyz, Σz (z = x² + y²).
+// Coordinates are relative to the segment's first point, so the sums stay well scaled.
+class KasaSums {
+ public:
+  explicit KasaSums(std::span<const Vec2> points)
+      : origin_(points.empty() ? Vec2::Zero() : points[0]) {
+    prefix_.assign(points.size() + 1, Row::Zero());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2 d = points[i] - origin_;
+      const double x = d.x(), y = d.y(), z = x * x + y * y;
+      Row r;
+      r << x, y, x * x, x * y, y * y, x * z, y * z, z;
+      prefix_[i + 1] = prefix_[i] + r;
+    }
+  }
+  // The Kåsa circle of points [begin, end), or nullopt when degenerate.
+  std::optional<Circle> fit(std::size_t begin, std::size_t end) const {
+    const Row s = prefix_[end] - prefix_[begin];
+    const double n = static_cast<double>(end - begin);
+    Eigen::Matrix3d a;
+    a << s(2), s(3), s(0), s(3), s(4), s(1), s(0), s(1), n;
+    const Eigen::Vector3d b(-s(5), -s(6), -s(7));
+    const Eigen::Vector3d sol = a.ldlt().solve(b);
+    if (!sol.allFinite()) return std::nullopt;
+    const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
+    const double r2 = centre.squaredNorm() - sol(2);
+    if (!(r2 > 0.0)) return std::nullopt;
+    Circle c;
+    c.centre = centre + origin_;
+    c.radius = std::sqrt(r2);
+    return c;
+  }
+
+ private:
+  using Row = Eigen::Matrix<double, 8, 1>;
+  Vec2 origin_;
+  std::vector<Row> prefix_;
+};
+
+// Fits one window and applies every acceptance test; nullopt when it is no marble arc.
+// `kasa` is the window's algebraic fit when the caller has it already.
+std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sensor,
+                                   const LidarMarbleConfig& config, std::string* why = nullptr,
+                                   std::optional<Circle> kasa_given = std::nullopt) {
+  auto reject = [&](const char* reason) -> std::optional<Candidate> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
+  const double section = config.sectionRadius();
+  const auto kasa = kasa_given ? kasa_given : fitCircleKasa(points);
+  if (!kasa) return reject("no Kasa fit");
+  if (std::abs(kasa->radius - section) > 2.0 * config.radius_tolerance * section) {
+    return reject("Kasa radius far off");
+  }
+  // Cheap tests on the algebraic circle first: it must bulge towards the sensor.
+  {
+    double near = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : points) near = std::min(near, (p - sensor).norm());
+    if ((kasa->centre - sensor).norm() - near < 0.25 * section) return reject("curves away");
+  }
+  const Circle free = refineCircle(points, *kasa);
+  if (std::abs(free.radius - section) > config.radius_tolerance * section) return reject("radius");
+  const Circle fixed = refineCircle(points, free, section);
+  if (fixed.rms > config.allowedRms()) return reject("rms");
+  // Curvature towards the sensor: the centre lies beyond the nearest arc point.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : points) nearest = std::min(nearest, (p - sensor).norm());
+  if ((fixed.centre - sensor).norm() - nearest < 0.5 * section) return reject("curves away");
+  if (arcSpan(points, fixed.centre) < config.min_span) return reject("span");
+  // A circle must explain the points much better than one straight line (same number of
+  // parameters: a noisy piece of wall fits a 0.49 m circle nearly as well as a line) and
+  // better than a corner of two lines (per degree of freedom).
+  const double n = static_cast<double>(points.size());
+  const Line line = fitLine(points);
+  if (fixed.rms > config.max_line_ratio * line.rms) return reject("line fits nearly as well");
+  if (line.rms < config.min_line_sigmas * config.noise_sigma) {
+    if (why)
+      *why = "line within noise (line rms " + std::to_string(line.rms) + ", circle " +
+             std::to_string(fixed.rms) + ")";
+    return std::nullopt;
+  }
+  const double circle_sigma2 = fixed.rms * fixed.rms * n / (n - 2.0);
+  // With six points or fewer a two-line model has almost no residual degrees of freedom:
+  // there a circle that explains the points well inside the noise is not overruled.
+  const bool within_noise = points.size() <= 6 && fixed.rms <= 0.8 * config.noise_sigma;
+  if (!within_noise && circle_sigma2 > twoLineSigma2(points)) return reject("corner fits better");
+  Candidate c;
+  c.fixed = fixed;
+  c.free_radius = free.radius;
+  return c;
+}
+
+}  // namespace
+
+std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
+                       const LidarMarbleConfig& config) {
+  std::string why = "accepted";
+  if (points.size() < static_cast<std::size_t>(std::max(3, config.min_points)))
+    return "too few points";
+  tryWindow(points, sensor, config, &why);
+  return why;
+}
+
+double LidarMarbleConfig::sectionRadius() const {
+  const double dz = beam_height - sphere_radius;
+  return std::sqrt(std::max(0.0, sphere_radius * sphere_radius - dz * dz));
+}
+
+std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
+                                            const Vec2& sensor_in_robot, const Pose2D& robot,
+                                            const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const double max_chord = 2.0 * section * 1.15;
+  const std::size_t min_points = static_cast<std::size_t>(std::max(3, config.min_points));
+  std::vector<Candidate> candidates;
+  std::vector<Vec2> points;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    points.clear();
+    for (const ScanPoint& p : segments[s]) points.push_back(p.robot);
+    const std::size_t n = points.size();
+    const KasaSums sums(points);
+    const double kasa_tolerance = 2.0 * config.radius_tolerance * section;
+    for (std::size_t i = 0; i + min_points <= n; ++i) {
+      if ((points[i] - sensor_in_robot).norm() > config.max_range) continue;
+      std::size_t end = i + 1;
+      while (end < n && (points[end] - points[i]).norm() <= max_chord) ++end;
+      // The longest window from i that is a marble arc.
+      for (std::size_t e = end; e >= i + min_points; --e) {
+        // The O(1) algebraic fit screens out almost every window before any refinement.
+        const auto kasa = sums.fit(i, e);
+        if (!kasa || std::abs(kasa->radius - section) > kasa_tolerance) continue;
+        const auto window = std::span<const Vec2>(points).subspan(i, e - i);
+        if (auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa)) {
+          c->segment = s;
+          c->begin = i;
+          c->end = e;
+          candidates.push_back(*c);
+          // Starts inside this arc give only its sub-windows; a touching neighbour may
+          // share the last two beams.
+          if (e >= 3) i = std::max(i, e - 3);
+          break;
+        }
+      }
+    }
+  }
+  // Most supporting points first; a window overlapping an accepted one is the same marble.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    const auto na = a.end - a.begin, nb = b.end - b.begin;
+    return na != nb ? na > nb : a.fixed.rms < b.fixed.rms;
+  });
+  std::vector<Candidate> chosen;
+  for (const Candidate& c : candidates) {
+    const bool taken = std::any_of(chosen.begin(), chosen.end(), [&](const Candidate& o) {
+      // Two marbles side by side may share a beam or two at their contact.
+      const std::size_t lo = std::max(c.begin, o.begin), hi = std::min(c.end, o.end);
+      const bool overlap = o.segment == c.segment && hi > lo + 2;
+      return overlap || (o.fixed.centre - c.fixed.centre).norm() < section;
+    });
+    if (!taken) chosen.push_back(c);
+  }
+  std::vector<LidarMarble> marbles;
+  const double h = config.beam_height;
+  for (Candidate& c : chosen) {
+    // Refit without points that belong to a neighbour (e.g. a touching marble or wall).
+    std::vector<Vec2> own;
+    const double keep = 2.5 * std::max(config.noise_sigma, 0.005);
+    for (std::size_t i = c.begin; i < c.end; ++i) {
+      const Vec2& p = segments[c.segment][i].robot;
+      if (std::abs((p - c.fixed.centre).norm() - section) <= keep) own.push_back(p);
+    }
+    if (own.size() >= min_points && own.size() < c.end - c.begin) {
+      c.fixed = refineCircle(own, c.fixed, section);
+      c.free_radius = refineCircle(own, c.fixed).radius;
+    }
+    LidarMarble m;
+    m.robot = c.fixed.centre;
+    m.world = toParent(robot, m.robot);
+    m.range = m.robot.norm();
+    m.bearing = std::atan2(m.robot.y(), m.robot.x());
+    m.section_radius = c.free_radius;
+    // ρ² = R² − (h − R)²  ⇒  R = (ρ² + h²) / 2h.
+    m.sphere_radius = (c.free_radius * c.free_radius + h * h) / (2.0 * h);
+    m.rms = c.fixed.rms;
+    m.first_beam = segments[c.segment][c.begin].beam;
+    m.last_beam = segments[c.segment][c.end - 1].beam;
+    m.npoints = static_cast<int>(c.end - c.begin);
+    marbles.push_back(m);
+  }
+  return marbles;
+}
+
+}  // namespace marblebot::perception
