@@ -10,6 +10,7 @@
 
 #include "common/clearance.h"
 #include "common/input_error.h"
+#include "common/yaml_fields.h"
 
 namespace marblebot {
 namespace {
@@ -18,46 +19,6 @@ namespace fs = std::filesystem;
 
 // Room for the robot at its start: marbles may not be spawned closer than this.
 constexpr double kRobotStartKeepout = 0.6;  // m
-
-// ---- YAML field readers: each names the file and the field on failure. ----
-
-double readNumber(const YAML::Node& node, const std::string& file, const std::string& field) {
-  if (!node.IsScalar()) throw InputError(file, field, "expected a number");
-  try {
-    const double value = node.as<double>();
-    if (!std::isfinite(value)) throw InputError(file, field, "expected a finite number");
-    return value;
-  } catch (const YAML::Exception&) {
-    throw InputError(file, field, "expected a number, got '" + node.Scalar() + "'");
-  }
-}
-
-int readInt(const YAML::Node& node, const std::string& file, const std::string& field) {
-  const double value = readNumber(node, file, field);
-  if (value != std::floor(value) || std::fabs(value) > 1e9) {
-    throw InputError(file, field, "expected an integer, got '" + node.Scalar() + "'");
-  }
-  return static_cast<int>(value);
-}
-
-std::vector<double> readNumbers(const YAML::Node& node, const std::string& file,
-                                const std::string& field, std::size_t count) {
-  if (!node.IsSequence() || node.size() != count) {
-    throw InputError(file, field, "expected a list of " + std::to_string(count) + " numbers");
-  }
-  std::vector<double> values;
-  for (std::size_t i = 0; i < count; ++i) {
-    values.push_back(readNumber(node[i], file, field + "[" + std::to_string(i) + "]"));
-  }
-  return values;
-}
-
-std::string readString(const YAML::Node& node, const std::string& file, const std::string& field) {
-  if (!node.IsScalar() || node.Scalar().empty()) {
-    throw InputError(file, field, "expected a file name");
-  }
-  return node.Scalar();
-}
 
 // ---- Images ----
 
@@ -171,20 +132,6 @@ MarbleSpec readMarbles(const YAML::Node& node, const std::string& file) {
   return spec;
 }
 
-YAML::Node parseYaml(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, "", "file does not exist");
-  try {
-    YAML::Node root = YAML::LoadFile(path);
-    if (!root.IsMap()) throw InputError(path, "", "expected a YAML mapping at the top level");
-    return root;
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "yaml",
-                     "parse error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-}
-
 // Marbles placed on a square lattice of pitch 2r never overlap: if fewer lattice points
 // than marbles have room, the count cannot be honoured.
 int latticeCapacity(const World& world) {
@@ -221,7 +168,7 @@ void validate(World& world, const std::string& file) {
 }
 
 World loadYamlWorld(const std::string& path) {
-  const YAML::Node root = parseYaml(path);
+  const YAML::Node root = parseYamlFile(path);
   const fs::path dir = fs::path(path).parent_path();
 
   if (!root["image"]) throw InputError(path, "image", "missing");

@@ -9,74 +9,17 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/yaml_fields.h"
 
 namespace marblebot {
 namespace {
 
 namespace fs = std::filesystem;
 
-// ---- YAML field readers: each names the file and the field on failure. ----
-
-double readNumber(const YAML::Node& node, const std::string& file, const std::string& field) {
-  if (!node) throw InputError(file, field, "missing");
-  if (!node.IsScalar()) throw InputError(file, field, "expected a number");
-  try {
-    const double value = node.as<double>();
-    if (!std::isfinite(value)) throw InputError(file, field, "expected a finite number");
-    return value;
-  } catch (const YAML::Exception&) {
-    throw InputError(file, field, "expected a number, got '" + node.Scalar() + "'");
-  }
-}
-
-int readInt(const YAML::Node& node, const std::string& file, const std::string& field) {
-  const double value = readNumber(node, file, field);
-  if (value != std::floor(value) || std::fabs(value) > 1e9) {
-    throw InputError(file, field, "expected an integer, got '" + node.Scalar() + "'");
-  }
-  return static_cast<int>(value);
-}
-
-std::vector<double> readNumbers(const YAML::Node& node, const std::string& file,
-                                const std::string& field, std::size_t count) {
-  if (!node) throw InputError(file, field, "missing");
-  if (!node.IsSequence() || node.size() != count) {
-    throw InputError(file, field, "expected a list of " + std::to_string(count) + " numbers");
-  }
-  std::vector<double> values;
-  for (std::size_t i = 0; i < count; ++i) {
-    values.push_back(readNumber(node[i], file, field + "[" + std::to_string(i) + "]"));
-  }
-  return values;
-}
-
-// Typos in a hand-written layout should fail loudly, not be ignored.
-void rejectUnknownKeys(const YAML::Node& node, const std::set<std::string>& known,
-                       const std::string& file, const std::string& prefix) {
-  for (const auto& entry : node) {
-    const std::string key = entry.first.Scalar();
-    if (!known.contains(key)) throw InputError(file, prefix + key, "unknown field");
-  }
-}
-
 std::string metres(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-YAML::Node parseYaml(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, "", "file does not exist");
-  try {
-    YAML::Node root = YAML::LoadFile(path);
-    if (!root.IsMap()) throw InputError(path, "", "expected a YAML mapping at the top level");
-    return root;
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "yaml",
-                     "parse error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
 }
 
 // Converts layout metres (y north, origin lower-left) to pixels (rows from the top).
@@ -294,7 +237,7 @@ cv::Rect cvRect(const PixelRect& r) { return {r.col0, r.row0, r.width(), r.heigh
 }  // namespace
 
 WorldLayout parseWorldLayout(const std::string& path) {
-  const YAML::Node root = parseYaml(path);
+  const YAML::Node root = parseYamlFile(path);
   rejectUnknownKeys(
       root,
       {"size", "resolution", "wall_thickness", "rooms", "doorways", "obstacles", "description"},
