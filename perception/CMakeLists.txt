@@ -15,7 +15,7 @@ marblebot_executable(marblebot-perception
 marblebot_library(marblebot_perception_eval SOURCES eval_truth.cc DEPS marblebot_perception)
 marblebot_executable(marblebot-perception-eval
   SOURCES perception_eval.cc
-  DEPS marblebot_perception_eval marblebot_sim_sensors CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPS marblebot_perception_eval marblebot_sim_sensors marblebot_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # Google Benchmark of each algorithm on simulator-rendered data (run from the source root).
 marblebot_executable(marblebot-bench-perception

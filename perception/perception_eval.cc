@@ -26,6 +26,7 @@
 #include "perception/eval_truth.h"
 #include "perception/pipeline.h"
 #include "sim/camera.h"
+#include "sim/marble_spawn.h"
 #include "sim/lidar.h"
 
 namespace {
@@ -90,49 +91,25 @@ class FreeSpace {
   std::vector<Pixel> cells_;
 };
 
-// The world's marbles, placed as the simulator places them: free space, spawn weights per
-// room, not touching walls (1 mm of air) nor each other.
+// The world's marbles, placed by the simulator's own spawner (free space, spawn weights
+// per room, not touching walls nor each other), kept clear of this pose instead of the
+// world's start; then `extra_near` more within 8 m of the robot for statistics.
 std::vector<sim::SceneMarble> placeMarbles(const World& world, const FreeSpace& free,
                                            std::mt19937_64& rng, const Pose2D& robot,
                                            int extra_near) {
   const double r = world.marbles.radius;
-  std::vector<sim::SceneMarble> marbles;
+  World posed = world;
+  posed.robot_start = robot;
+  sim::SpawnRules rules;
+  rules.count = world.marbles.count;
+  rules.radius = r;
+  std::vector<sim::SceneMarble> marbles = sim::spawnMarbles(posed, rules, rng());
   auto fits = [&](const Vec2& p) {
-    if ((p - robot.position()).norm() < r + 0.6) return false;
+    if ((p - robot.position()).norm() < r + rules.start_keepout) return false;
     for (const auto& m : marbles)
-      if ((m.position - p).norm() < 2 * r + 1e-3) return false;
+      if ((m.position - p).norm() < 2 * r + rules.margin) return false;
     return true;
   };
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  // As the simulator's spawner: a room drawn by its weight (per room, not per m²), then a
-  // free cell of that room with room for the marble (uniform over free space without weights).
-  static const auto pools = [&] {
-    std::map<int, std::vector<Vec2>> by_label;
-    const auto& weights = world.marbles.spawn_weights;
-    for (int row = 0; row < world.grid.height(); ++row)
-      for (int col = 0; col < world.grid.width(); ++col) {
-        const Vec2 c = world.grid.pixelCentre(Pixel{col, row});
-        if (!world.grid.isFree(c) || free.clearance(c) < r + 1e-3) continue;
-        const int label = weights.empty() ? 0 : world.rooms.labelAt(Pixel{col, row});
-        if (!weights.empty() && (!weights.count(label) || weights.at(label) <= 0)) continue;
-        by_label[label].push_back(c);
-      }
-    std::vector<std::pair<double, std::vector<Vec2>>> out;
-    for (auto& [label, cells] : by_label)
-      out.push_back({weights.empty() ? 1.0 : weights.at(label), std::move(cells)});
-    return out;
-  }();
-  double total = 0.0;
-  for (const auto& pool : pools) total += pool.first;
-  for (int tries = 0; static_cast<int>(marbles.size()) < world.marbles.count && tries < 100000;
-       ++tries) {
-    double pick = u(rng) * total;
-    std::size_t k = 0;
-    while (k + 1 < pools.size() && pick > pools[k].first) pick -= pools[k++].first;
-    const auto& cells = pools[k].second;
-    const Vec2 p = cells[static_cast<std::size_t>(u(rng) * cells.size()) % cells.size()];
-    if (fits(p)) marbles.push_back({static_cast<int>(marbles.size()), p, r});
-  }
   // Near the robot, within 8 m: half in the open, half against a wall.
   const Vec2 centre = robot.position();
   for (int k = 0, tries = 0; k < extra_near && tries < 200; ++tries) {
