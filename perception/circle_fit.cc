@@ -19,16 +19,23 @@ std::optional<Circle> fitCircleKasa(std::span<const Vec2> points) {
     a += row * row.transpose();
     b -= row * d.squaredNorm();
   }
+  std::optional<Circle> c = solveKasaNormalEquations(a, b, mean);
+  if (!c) return std::nullopt;
+  c->rms = circleRms(points, c->centre, c->radius);
+  if (!std::isfinite(c->rms)) return std::nullopt;
+  return c;
+}
+
+std::optional<Circle> solveKasaNormalEquations(const Eigen::Matrix3d& a, const Eigen::Vector3d& b,
+                                               const Vec2& origin) {
   const Eigen::Vector3d sol = a.ldlt().solve(b);
   if (!sol.allFinite()) return std::nullopt;
   const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
   const double r2 = centre.squaredNorm() - sol(2);
   if (!(r2 > 0.0)) return std::nullopt;
   Circle c;
-  c.centre = centre + mean;
+  c.centre = centre + origin;
   c.radius = std::sqrt(r2);
-  c.rms = circleRms(points, c.centre, c.radius);
-  if (!std::isfinite(c.rms)) return std::nullopt;
   return c;
 }
 

@@ -3,6 +3,7 @@
 // free radius or with the radius held at a known value (the marble's section).
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <span>
 
@@ -15,6 +16,11 @@ struct Circle {
   double radius = 0.0;
   double rms = 0.0;  // RMS geometric residual |‖p − c‖ − radius|, m
 };
+
+// Solves Kåsa's normal equations a·[D E F]ᵀ = b (point coordinates taken relative to
+// `origin`) for the circle, in world coordinates; nullopt when degenerate. rms is left 0.
+std::optional<Circle> solveKasaNormalEquations(const Eigen::Matrix3d& a, const Eigen::Vector3d& b,
+                                               const Vec2& origin);
 
 // Kåsa fit; nullopt for fewer than 3 points or collinear points.
 std::optional<Circle> fitCircleKasa(std::span<const Vec2> points);

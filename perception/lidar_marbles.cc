@@ -71,15 +71,7 @@ class KasaSums {
     Eigen::Matrix3d a;
     a << s(2), s(3), s(0), s(3), s(4), s(1), s(0), s(1), n;
     const Eigen::Vector3d b(-s(5), -s(6), -s(7));
-    const Eigen::Vector3d sol = a.ldlt().solve(b);
-    if (!sol.allFinite()) return std::nullopt;
-    const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
-    const double r2 = centre.squaredNorm() - sol(2);
-    if (!(r2 > 0.0)) return std::nullopt;
-    Circle c;
-    c.centre = centre + origin_;
-    c.radius = std::sqrt(r2);
-    return c;
+    return solveKasaNormalEquations(a, b, origin_);
   }
 
  private:
