@@ -6,5 +6,5 @@ marblebot_library(marblebot_common
   DEPS PkgConfig::EIGEN3 PkgConfig::OPENCV PkgConfig::YAMLCPP CLI11::CLI11)
 
 marblebot_library(marblebot_lcm_node
-  SOURCES lcm_node.cc
+  SOURCES lcm_node.cc scan_message.cc
   DEPS marblebot_common marblebot::lcmtypes)

@@ -10,6 +10,7 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/scan_message.h"
 #include "control/control_config.h"
 #include "control/control_loop.h"
 
@@ -19,19 +20,6 @@ namespace ctl = marblebot::control;
 namespace {
 
 constexpr const char* kName = "marblebot-control";
-
-ctl::Scan toScan(const mb::laser_scan_t& m) {
-  ctl::Scan s;
-  s.utime = m.utime;
-  s.tick = m.tick;
-  s.angle_min = m.angle_min;
-  s.angle_increment = m.angle_increment;
-  s.range_min = m.range_min;
-  s.range_max = m.range_max;
-  s.mount = mb::Vec2(m.mount_x, m.mount_y);
-  s.ranges = m.ranges;
-  return s;
-}
 
 bool validKind(std::int8_t kind) {
   return kind >= mb::nav_goal_t::KIND_NONE && kind <= mb::nav_goal_t::KIND_MARBLE;
@@ -71,7 +59,7 @@ class ControlNode {
   }
 
   void onScan(const mb::laser_scan_t& m) {
-    ctl::Scan scan = toScan(m);
+    ctl::Scan scan = mb::fromMessage(m);
     if (const char* problem = ctl::scanProblem(scan)) return drop(config_.channels.scan, problem);
     publish(loop_.onScan(scan));
   }

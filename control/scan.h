@@ -6,21 +6,12 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/laser_scan.h"
 
 namespace marblebot::control {
 
-// One sweep in the sensor frame (x forward, y left), counter-clockwise beams. A beam with
-// no return reads +infinity (REP 117), so every finite reading is a real hit.
-struct Scan {
-  std::int64_t utime = 0;
-  std::int64_t tick = 0;
-  double angle_min = 0.0;        // rad
-  double angle_increment = 0.0;  // rad
-  double range_min = 0.0;        // m
-  double range_max = 10.0;       // m
-  Vec2 mount = Vec2::Zero();     // sensor position in the robot frame, m
-  std::vector<float> ranges;     // m
-};
+// One lidar sweep (common/laser_scan.h).
+using Scan = LaserScan;
 
 enum class GoalKind { kNone = 0, kWaypoint = 1, kRoom = 2, kMarble = 3 };
 

@@ -26,8 +26,8 @@
 #include "perception/eval_truth.h"
 #include "perception/pipeline.h"
 #include "sim/camera.h"
-#include "sim/marble_spawn.h"
 #include "sim/lidar.h"
+#include "sim/marble_spawn.h"
 
 namespace {
 
@@ -178,17 +178,6 @@ sim::Scene sceneOf(const World& world, const std::vector<sim::SceneMarble>& marb
   return s;
 }
 
-perception::Scan toScan(const sim::LidarConfig& c, std::vector<float> ranges) {
-  perception::Scan s;
-  s.angle_min = c.angle_min;
-  s.angle_increment = c.angleIncrement();
-  s.range_min = c.range_min;
-  s.range_max = c.range_max;
-  s.mount = Vec2(c.mount_x, 0.0);
-  s.ranges = std::move(ranges);
-  return s;
-}
-
 CameraFrame toFrame(const sim::CameraConfig& c, const sim::RgbImage& image) {
   CameraFrame f;
   f.width = image.width;
@@ -261,7 +250,7 @@ void scorePose(const World& world, const FreeSpace& free, const PipelineConfig& 
   std::mt19937_64 noise_rng(noise_seed);
   std::vector<float> ranges;
   sim::castScan(scene, pose, lidar, &noise_rng, &ranges);
-  const perception::Scan scan = toScan(lidar, ranges);
+  const perception::Scan scan = sim::makeLaserScan(lidar, ranges);
   const ScanTruth truth = scanTruth(scene, pose, lidar);
 
   Pipeline pipeline(config);
@@ -511,7 +500,7 @@ void scoreMap(const World& world, const FreeSpace& free, PipelineConfig config, 
   for (int step = 0; step < steps; ++step) {
     std::vector<float> ranges;
     sim::castScan(scene, pose, lidar, &rng, &ranges);
-    pipeline.processScan(step, toScan(lidar, ranges), pose);
+    pipeline.processScan(step, sim::makeLaserScan(lidar, ranges), pose);
     if (open(pose, pose.theta) < 1.0 || u(rng) < 0.01) {
       double best = pose.theta, best_open = 0;
       for (int k = 0; k < 24; ++k) {

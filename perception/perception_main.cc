@@ -16,6 +16,7 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/scan_message.h"
 #include "common/world.h"
 #include "perception/pipeline.h"
 
@@ -23,17 +24,6 @@ namespace {
 
 using namespace marblebot;
 using namespace marblebot::perception;
-
-perception::Scan toScan(const laser_scan_t& msg) {
-  perception::Scan scan;
-  scan.angle_min = msg.angle_min;
-  scan.angle_increment = msg.angle_increment;
-  scan.range_min = msg.range_min;
-  scan.range_max = msg.range_max;
-  scan.mount = Vec2(msg.mount_x, msg.mount_y);
-  scan.ranges = msg.ranges;
-  return scan;
-}
 
 CameraFrame toFrame(const image_t& msg) {
   CameraFrame f;
@@ -98,7 +88,7 @@ class PerceptionNode {
   }
 
   void onScan(const laser_scan_t& m) {
-    perception::Scan scan = toScan(m);
+    perception::Scan scan = fromMessage(m);
     if (m.nranges != static_cast<int>(m.ranges.size())) {
       drop("SCAN", "nranges: does not match the ranges");
       return;

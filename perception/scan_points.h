@@ -6,18 +6,12 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/laser_scan.h"
 
 namespace marblebot::perception {
 
-// A sweep as the sensor reports it (laser_scan_t without the LCM).
-struct Scan {
-  double angle_min = 0.0;        // rad, first beam, sensor frame
-  double angle_increment = 0.0;  // rad between beams
-  double range_min = 0.0;        // m
-  double range_max = 0.0;        // m
-  Vec2 mount = Vec2::Zero();     // sensor position in the robot frame, m
-  std::vector<float> ranges;     // m; +infinity = no return
-};
+// A sweep as the sensor reports it (common/laser_scan.h: laser_scan_t without the LCM).
+using Scan = LaserScan;
 
 struct ScanPoint {
   int beam = 0;        // index into Scan::ranges

@@ -114,4 +114,15 @@ double castRay(const Scene& scene, const Vec2& origin, const Vec2& direction, do
   return nearest <= max_range ? nearest : kInf;
 }
 
+LaserScan makeLaserScan(const LidarConfig& config, std::vector<float> ranges) {
+  LaserScan scan;
+  scan.angle_min = config.angle_min;
+  scan.angle_increment = config.angleIncrement();
+  scan.range_min = config.range_min;
+  scan.range_max = config.range_max;
+  scan.mount = Vec2(config.mount_x, 0.0);
+  scan.ranges = std::move(ranges);
+  return scan;
+}
+
 }  // namespace marblebot::sim

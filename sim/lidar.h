@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/laser_scan.h"
 #include "sim/scene.h"
 
 namespace marblebot::sim {
@@ -24,6 +25,9 @@ struct LidarConfig {
 
   double angleIncrement() const { return (angle_max - angle_min) / (beams - 1); }
 };
+
+// A LaserScan of this lidar's geometry carrying `ranges` (utime and tick left 0).
+LaserScan makeLaserScan(const LidarConfig& config, std::vector<float> ranges);
 
 // Fills `ranges` (resized to config.beams) for a robot at `robot` (world frame).
 // A beam with no return within range_max reads +infinity; a hit nearer than range_min

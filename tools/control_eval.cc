@@ -55,15 +55,9 @@ struct EvalOptions {
 
 ctl::Scan toScan(const mb::sim::LidarConfig& lidar, std::vector<float> ranges, std::int64_t utime,
                  std::int64_t tick) {
-  ctl::Scan s;
+  ctl::Scan s = mb::sim::makeLaserScan(lidar, std::move(ranges));
   s.utime = utime;
   s.tick = tick;
-  s.angle_min = lidar.angle_min;
-  s.angle_increment = lidar.angleIncrement();
-  s.range_min = lidar.range_min;
-  s.range_max = lidar.range_max;
-  s.mount = mb::Vec2(lidar.mount_x, 0.0);
-  s.ranges = std::move(ranges);
   return s;
 }
 
