@@ -21,62 +21,54 @@ InputError loadError(const std::string& file) {
   return InputError("", "", "");
 }
 
-void expectError(const InputError& e, const std::string& file, const std::string& field,
-                 const std::string& words) {
-  EXPECT_EQ(e.source(), file);
-  EXPECT_EQ(e.field(), field);
-  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-  EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
-}
-
 TEST_F(BadWorld, MissingYaml) {
   const auto e = loadError(path("nowhere.yaml"));
-  expectError(e, path("nowhere.yaml"), "", "does not exist");
+  testing::expectInputError(e, path("nowhere.yaml"), "", "does not exist");
 }
 
 TEST_F(BadWorld, MalformedYaml) {
   const auto file = writeText("bad.yaml", "image: map.png\nresolution: [0.1\norigin: {\n");
-  expectError(loadError(file), file, "yaml", "parse error at line");
+  testing::expectInputError(loadError(file), file, "yaml", "parse error at line");
 }
 
 TEST_F(BadWorld, MissingImageField) {
   const auto file = writeText("w.yaml", "resolution: 0.1\norigin: [0, 0, 0]\n");
-  expectError(loadError(file), file, "image", "missing");
+  testing::expectInputError(loadError(file), file, "image", "missing");
 }
 
 TEST_F(BadWorld, UnreadableImage) {
   writeText("garbage.png", "this is not a png");
   const auto file = writeText("w.yaml", "image: garbage.png\nresolution: 0.1\norigin: [0, 0, 0]\n");
-  expectError(loadError(file), file, "image", "cannot read image");
+  testing::expectInputError(loadError(file), file, "image", "cannot read image");
 }
 
 TEST_F(BadWorld, ImageThatDoesNotExist) {
   const auto file = writeText("w.yaml", "image: absent.png\nresolution: 0.1\norigin: [0, 0, 0]\n");
-  expectError(loadError(file), file, "image", "does not exist");
+  testing::expectInputError(loadError(file), file, "image", "does not exist");
 }
 
 TEST_F(BadWorld, NonNumericResolution) {
   writeBoxImage("map.png", 40, 20);
   const auto file = writeText("w.yaml", "image: map.png\nresolution: fine\norigin: [0, 0, 0]\n");
-  expectError(loadError(file), file, "resolution", "expected a number, got 'fine'");
+  testing::expectInputError(loadError(file), file, "resolution", "expected a number, got 'fine'");
 }
 
 TEST_F(BadWorld, NonPositiveResolution) {
   writeBoxImage("map.png", 40, 20);
   const auto file = writeText("w.yaml", "image: map.png\nresolution: -0.1\norigin: [0, 0, 0]\n");
-  expectError(loadError(file), file, "resolution", "must be > 0");
+  testing::expectInputError(loadError(file), file, "resolution", "must be > 0");
 }
 
 TEST_F(BadWorld, NonNumericOrigin) {
   writeBoxImage("map.png", 40, 20);
   const auto file = writeText("w.yaml", "image: map.png\nresolution: 0.1\norigin: [0, north, 0]\n");
-  expectError(loadError(file), file, "origin[1]", "expected a number, got 'north'");
+  testing::expectInputError(loadError(file), file, "origin[1]", "expected a number, got 'north'");
 }
 
 TEST_F(BadWorld, OriginOfTheWrongShape) {
   writeBoxImage("map.png", 40, 20);
   const auto file = writeText("w.yaml", "image: map.png\nresolution: 0.1\norigin: 3\n");
-  expectError(loadError(file), file, "origin", "list of 3 numbers");
+  testing::expectInputError(loadError(file), file, "origin", "list of 3 numbers");
 }
 
 TEST_F(BadWorld, RoomsImageOfAnotherSize) {
@@ -86,7 +78,7 @@ TEST_F(BadWorld, RoomsImageOfAnotherSize) {
       writeText("w.yaml",
                 "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\nrooms: rooms.png\n"
                 "robot: {start: [1, 1, 0]}\n");
-  expectError(loadError(file), file, "rooms", "image is 30x20, the map is 40x20");
+  testing::expectInputError(loadError(file), file, "rooms", "image is 30x20, the map is 40x20");
 }
 
 TEST_F(BadWorld, NegativeMarbleCount) {
@@ -95,7 +87,7 @@ TEST_F(BadWorld, NegativeMarbleCount) {
                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
                              "robot: {start: [1, 1, 0]}\nmarbles: {count: -3}\n");
   (void)file;
-  expectError(loadError(bad), bad, "marbles.count", "must be >= 0, got -3");
+  testing::expectInputError(loadError(bad), bad, "marbles.count", "must be >= 0, got -3");
 }
 
 TEST_F(BadWorld, NegativeMarbleRadius) {
@@ -103,7 +95,7 @@ TEST_F(BadWorld, NegativeMarbleRadius) {
   const auto bad = writeText("neg.yaml",
                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
                              "robot: {start: [1, 1, 0]}\nmarbles: {radius: -0.5}\n");
-  expectError(loadError(bad), bad, "marbles.radius", "must be > 0");
+  testing::expectInputError(loadError(bad), bad, "marbles.radius", "must be > 0");
 }
 
 TEST_F(BadWorld, MoreMarblesThanFit) {
@@ -113,7 +105,7 @@ TEST_F(BadWorld, MoreMarblesThanFit) {
                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
                              "robot: {start: [0.5, 1, 0]}\n"
                              "marbles: {count: 500, radius: 0.2}\n");
-  expectError(loadError(bad), bad, "marbles.count", "do not fit in the free space");
+  testing::expectInputError(loadError(bad), bad, "marbles.count", "do not fit in the free space");
 }
 
 TEST_F(BadWorld, StartInsideAWall) {
@@ -121,7 +113,7 @@ TEST_F(BadWorld, StartInsideAWall) {
   const auto bad = writeText("start.yaml",
                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
                              "robot: {start: [2.05, 1, 0]}\nmarbles: {count: 0}\n");
-  expectError(loadError(bad), bad, "robot.start", "not in free space");
+  testing::expectInputError(loadError(bad), bad, "robot.start", "not in free space");
 }
 
 TEST_F(BadWorld, SpawnWeightForAnAbsentRoom) {
@@ -131,7 +123,8 @@ TEST_F(BadWorld, SpawnWeightForAnAbsentRoom) {
                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
                              "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
                              "marbles: {count: 1, spawn_weights: {7: 1.0}}\n");
-  expectError(loadError(bad), bad, "marbles.spawn_weights.7", "no room with this label");
+  testing::expectInputError(loadError(bad), bad, "marbles.spawn_weights.7",
+                            "no room with this label");
 }
 
 TEST_F(BadWorld, NegativeSpawnWeight) {
@@ -140,7 +133,7 @@ TEST_F(BadWorld, NegativeSpawnWeight) {
                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
                              "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
                              "marbles: {count: 1, spawn_weights: {1: -2}}\n");
-  expectError(loadError(bad), bad, "marbles.spawn_weights.1", "weight must be >= 0");
+  testing::expectInputError(loadError(bad), bad, "marbles.spawn_weights.1", "weight must be >= 0");
 }
 
 // The command-line face of the same errors: one line on stderr, exit code 2.

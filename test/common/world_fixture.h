@@ -9,7 +9,18 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "common/input_error.h"
+
 namespace marblebot::testing {
+
+// The error names `file` and `field`, says `words`, and fits on one line.
+inline void expectInputError(const InputError& e, const std::string& file, const std::string& field,
+                             const std::string& words) {
+  EXPECT_EQ(e.source(), file);
+  EXPECT_EQ(e.field(), field);
+  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
+}
 
 class TempWorldDir : public ::testing::Test {
  protected:

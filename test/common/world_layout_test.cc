@@ -32,14 +32,6 @@ InputError layoutError(const std::string& file) {
   return InputError("", "", "");
 }
 
-void expectError(const InputError& e, const std::string& file, const std::string& field,
-                 const std::string& words) {
-  EXPECT_EQ(e.source(), file);
-  EXPECT_EQ(e.field(), field);
-  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-  EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
-}
-
 TEST_F(WorldLayoutFile, DrawsRoomsWallsDoorwaysAndObstacles) {
   const auto file = writeText("w.layout.yaml",
                               kHeader + kRooms + kDoor + "obstacles:\n  - [1.0, 1.0, 1.5, 1.5]\n");
@@ -103,136 +95,137 @@ TEST_F(WorldLayoutFile, HorizontalWallDoorwaySplitsByRows) {
 }
 
 TEST_F(WorldLayoutFile, MissingFile) {
-  expectError(layoutError(path("none.layout.yaml")), path("none.layout.yaml"), "",
-              "does not exist");
+  testing::expectInputError(layoutError(path("none.layout.yaml")), path("none.layout.yaml"), "",
+                            "does not exist");
 }
 
 TEST_F(WorldLayoutFile, MalformedYaml) {
   const auto file = writeText("w.layout.yaml", "size: [6, 3\nrooms: {\n");
-  expectError(layoutError(file), file, "yaml", "parse error at line");
+  testing::expectInputError(layoutError(file), file, "yaml", "parse error at line");
 }
 
 TEST_F(WorldLayoutFile, TopLevelNotAMapping) {
   const auto file = writeText("w.layout.yaml", "- 1\n- 2\n");
-  expectError(layoutError(file), file, "", "mapping");
+  testing::expectInputError(layoutError(file), file, "", "mapping");
 }
 
 TEST_F(WorldLayoutFile, UnknownField) {
   const auto file = writeText("w.layout.yaml", kHeader + kRooms + "doorway: []\n");
-  expectError(layoutError(file), file, "doorway", "unknown field");
+  testing::expectInputError(layoutError(file), file, "doorway", "unknown field");
 }
 
 TEST_F(WorldLayoutFile, MissingSize) {
   const auto file = writeText("w.layout.yaml", "resolution: 0.1\nwall_thickness: 0.2\n" + kRooms);
-  expectError(layoutError(file), file, "size", "missing");
+  testing::expectInputError(layoutError(file), file, "size", "missing");
 }
 
 TEST_F(WorldLayoutFile, SizeNotTwoNumbers) {
   const auto file =
       writeText("w.layout.yaml", "size: [6]\nresolution: 0.1\nwall_thickness: 0.2\n" + kRooms);
-  expectError(layoutError(file), file, "size", "list of 2 numbers");
+  testing::expectInputError(layoutError(file), file, "size", "list of 2 numbers");
 }
 
 TEST_F(WorldLayoutFile, NonPositiveSize) {
   const auto file =
       writeText("w.layout.yaml", "size: [6, -3]\nresolution: 0.1\nwall_thickness: 0.2\n" + kRooms);
-  expectError(layoutError(file), file, "size", "must be > 0");
+  testing::expectInputError(layoutError(file), file, "size", "must be > 0");
 }
 
 TEST_F(WorldLayoutFile, NonNumericResolution) {
   const auto file =
       writeText("w.layout.yaml", "size: [6, 3]\nresolution: fine\nwall_thickness: 0.2\n" + kRooms);
-  expectError(layoutError(file), file, "resolution", "expected a number, got 'fine'");
+  testing::expectInputError(layoutError(file), file, "resolution", "expected a number, got 'fine'");
 }
 
 TEST_F(WorldLayoutFile, NonPositiveResolution) {
   const auto file =
       writeText("w.layout.yaml", "size: [6, 3]\nresolution: 0\nwall_thickness: 0.2\n" + kRooms);
-  expectError(layoutError(file), file, "resolution", "must be > 0");
+  testing::expectInputError(layoutError(file), file, "resolution", "must be > 0");
 }
 
 TEST_F(WorldLayoutFile, WallThicknessNotAnEvenNumberOfPixels) {
   const auto file =
       writeText("w.layout.yaml", "size: [6, 3]\nresolution: 0.1\nwall_thickness: 0.3\n" + kRooms);
-  expectError(layoutError(file), file, "wall_thickness", "even number of pixels");
+  testing::expectInputError(layoutError(file), file, "wall_thickness", "even number of pixels");
 }
 
 TEST_F(WorldLayoutFile, MissingRooms) {
   const auto file = writeText("w.layout.yaml", kHeader);
-  expectError(layoutError(file), file, "rooms", "missing");
+  testing::expectInputError(layoutError(file), file, "rooms", "missing");
 }
 
 TEST_F(WorldLayoutFile, EmptyRooms) {
   const auto file = writeText("w.layout.yaml", kHeader + "rooms: []\n");
-  expectError(layoutError(file), file, "rooms", "non-empty list");
+  testing::expectInputError(layoutError(file), file, "rooms", "non-empty list");
 }
 
 TEST_F(WorldLayoutFile, RoomLabelOutOfRange) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 256, rect: [0, 0, 6, 3] }\n");
-  expectError(layoutError(file), file, "rooms[0].label", "1..255");
+  testing::expectInputError(layoutError(file), file, "rooms[0].label", "1..255");
 }
 
 TEST_F(WorldLayoutFile, DuplicateRoomLabel) {
   const auto file = writeText("w.layout.yaml", kHeader +
                                                    "rooms:\n  - { label: 1, rect: [0, 0, 3, 3] }\n"
                                                    "  - { label: 1, rect: [3, 0, 6, 3] }\n");
-  expectError(layoutError(file), file, "rooms[1].label", "used twice");
+  testing::expectInputError(layoutError(file), file, "rooms[1].label", "used twice");
 }
 
 TEST_F(WorldLayoutFile, UnknownRoomField) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 1, rectangle: [0, 0, 6, 3] }\n");
-  expectError(layoutError(file), file, "rooms[0].rectangle", "unknown field");
+  testing::expectInputError(layoutError(file), file, "rooms[0].rectangle", "unknown field");
 }
 
 TEST_F(WorldLayoutFile, RoomRectBackwards) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 1, rect: [6, 0, 0, 3] }\n");
-  expectError(layoutError(file), file, "rooms[0].rect", "x0 < x1");
+  testing::expectInputError(layoutError(file), file, "rooms[0].rect", "x0 < x1");
 }
 
 TEST_F(WorldLayoutFile, RoomRectNotFourNumbers) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 1, rect: [0, 0, 6] }\n");
-  expectError(layoutError(file), file, "rooms[0].rect", "list of 4 numbers");
+  testing::expectInputError(layoutError(file), file, "rooms[0].rect", "list of 4 numbers");
 }
 
 TEST_F(WorldLayoutFile, RoomOutsideTheWorld) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 1, rect: [0, 0, 7, 3] }\n");
-  expectError(layoutError(file), file, "rooms[0].rect", "outside the world");
+  testing::expectInputError(layoutError(file), file, "rooms[0].rect", "outside the world");
 }
 
 TEST_F(WorldLayoutFile, RoomWithNoFloorInsideItsWalls) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 1, rect: [2, 1, 2.2, 2] }\n");
-  expectError(layoutError(file), file, "rooms[0].rect", "no floor");
+  testing::expectInputError(layoutError(file), file, "rooms[0].rect", "no floor");
 }
 
 TEST_F(WorldLayoutFile, OverlappingRooms) {
   const auto file = writeText("w.layout.yaml", kHeader +
                                                    "rooms:\n  - { label: 1, rect: [0, 0, 4, 3] }\n"
                                                    "  - { label: 2, rect: [3, 0, 6, 3] }\n");
-  expectError(layoutError(file), file, "rooms[1].rect", "overlaps room 1");
+  testing::expectInputError(layoutError(file), file, "rooms[1].rect", "overlaps room 1");
 }
 
 TEST_F(WorldLayoutFile, DoorwayToAnUnknownRoom) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 7], at: 1.5, width: 1 }\n");
-  expectError(layoutError(file), file, "doorways[0].rooms[1]", "no room with label 7");
+  testing::expectInputError(layoutError(file), file, "doorways[0].rooms[1]",
+                            "no room with label 7");
 }
 
 TEST_F(WorldLayoutFile, DoorwayFromARoomToItself) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [2, 2], at: 1.5, width: 1 }\n");
-  expectError(layoutError(file), file, "doorways[0].rooms", "two different rooms");
+  testing::expectInputError(layoutError(file), file, "doorways[0].rooms", "two different rooms");
 }
 
 TEST_F(WorldLayoutFile, DoorwayRoomsNotTwoLabels) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1], at: 1.5, width: 1 }\n");
-  expectError(layoutError(file), file, "doorways[0].rooms", "two room labels");
+  testing::expectInputError(layoutError(file), file, "doorways[0].rooms", "two room labels");
 }
 
 TEST_F(WorldLayoutFile, DoorwayBetweenRoomsThatShareNoWall) {
@@ -241,31 +234,32 @@ TEST_F(WorldLayoutFile, DoorwayBetweenRoomsThatShareNoWall) {
                                      "rooms:\n  - { label: 1, rect: [0, 0, 2, 3] }\n"
                                      "  - { label: 2, rect: [4, 0, 6, 3] }\n"
                                      "doorways:\n  - { rooms: [1, 2], at: 1.5, width: 1 }\n");
-  expectError(layoutError(file), file, "doorways[0].rooms", "share no wall");
+  testing::expectInputError(layoutError(file), file, "doorways[0].rooms", "share no wall");
 }
 
 TEST_F(WorldLayoutFile, DoorwayThatDoesNotFitOnTheWall) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 2], at: 2.5, width: 1 }\n");
-  expectError(layoutError(file), file, "doorways[0].at", "does not fit on the wall");
+  testing::expectInputError(layoutError(file), file, "doorways[0].at", "does not fit on the wall");
 }
 
 TEST_F(WorldLayoutFile, DoorwayWithNonPositiveWidth) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 2], at: 1.5, width: 0 }\n");
-  expectError(layoutError(file), file, "doorways[0].width", "must be > 0");
+  testing::expectInputError(layoutError(file), file, "doorways[0].width", "must be > 0");
 }
 
 TEST_F(WorldLayoutFile, DoorwayMissingItsPosition) {
   const auto file =
       writeText("w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 2], width: 1 }\n");
-  expectError(layoutError(file), file, "doorways[0].at", "missing");
+  testing::expectInputError(layoutError(file), file, "doorways[0].at", "missing");
 }
 
 TEST_F(WorldLayoutFile, ObstacleNotInsideARoom) {
   const auto file =
       writeText("w.layout.yaml", kHeader + kRooms + "obstacles:\n  - [3.5, 1.0, 4.5, 2.0]\n");
-  expectError(layoutError(file), file, "obstacles[0]", "not inside the floor of any one room");
+  testing::expectInputError(layoutError(file), file, "obstacles[0]",
+                            "not inside the floor of any one room");
 }
 
 // The executable turns an InputError into one line on stderr and exit code 2.
