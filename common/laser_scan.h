@@ -20,6 +20,7 @@ struct LaserScan {
   double range_min = 0.0;        // m
   double range_max = 10.0;       // m
   Vec2 mount = Vec2::Zero();     // sensor position in the robot frame, m
+  double mount_height = 0.4;     // m above the floor (the course's lidar; messages carry theirs)
   std::vector<float> ranges;     // m
 };
 

@@ -11,6 +11,7 @@ LaserScan fromMessage(const laser_scan_t& msg) {
   scan.range_min = msg.range_min;
   scan.range_max = msg.range_max;
   scan.mount = Vec2(msg.mount_x, msg.mount_y);
+  scan.mount_height = msg.mount_height;
   scan.ranges = msg.ranges;
   return scan;
 }

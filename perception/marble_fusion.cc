@@ -46,8 +46,9 @@ void MarbleFusion::addDetections(std::int64_t tick,
 void MarbleFusion::checkScan(std::int64_t tick, const Scan& scan, const Pose2D& robot) {
   if (scan.ranges.empty() || scan.angle_increment == 0.0) return;
   const int beams = static_cast<int>(scan.ranges.size());
-  std::erase_if(tracks_, [&](MarbleTrack& t) {
-    if (t.last_seen_tick == tick) return false;
+  // Did this sweep look through the track's place? Out of range, out of view, hidden, no
+  // reading, or a return at the marble: no.
+  auto looksThrough = [&](const MarbleTrack& t) {
     const Vec2 local = toLocal(robot, t.position) - scan.mount;
     const double dist = local.norm();
     if (dist > config_.look_range) return false;
@@ -56,12 +57,17 @@ void MarbleFusion::checkScan(std::int64_t tick, const Scan& scan, const Pose2D& 
         static_cast<int>(std::lround((bearing - scan.angle_min) / scan.angle_increment));
     if (beam < 0 || beam >= beams) return false;
     double range = scan.ranges[static_cast<std::size_t>(beam)];
-    if (std::isnan(range)) return false;  // no information
+    if (std::isnan(range)) return false;
     if (std::isinf(range)) range = scan.range_max;
-    if (range > dist + config_.look_margin) {
-      if (++t.misses >= config_.drop_misses) return true;
-    }
-    return false;
+    return range > dist + config_.look_margin;
+  };
+  // `misses` counts consecutive sweeps that looked through the place: any other sweep
+  // ends the run, so looks through it spread over a long time (a flickering beam at the
+  // edge of a marble) do not add up to a removal.
+  std::erase_if(tracks_, [&](MarbleTrack& t) {
+    if (t.last_seen_tick == tick) return false;
+    t.misses = looksThrough(t) ? t.misses + 1 : 0;
+    return t.misses >= config_.drop_misses;
   });
 }
 

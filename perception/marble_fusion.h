@@ -1,8 +1,8 @@
 // One marble list in the world frame from both detectors. Detections are associated with
 // the nearest track inside a gate; a track's confidence grows with its sightings from
 // either sensor (1 − exp(−hits / tau)); it is dropped when the simulator reports the
-// marble collected, or when the lidar repeatedly looks through the place where it should
-// be (a beam towards it returns from well behind it).
+// marble collected, or when the lidar looks through the place where it should be in a
+// number of consecutive sweeps (a beam towards it returns from well behind it).
 #pragma once
 
 #include <cstdint>
@@ -27,7 +27,7 @@ struct MarbleTrack {
   double radius = 0.5;
   int lidar_hits = 0;
   int camera_hits = 0;
-  int misses = 0;  // consecutive looks through its place
+  int misses = 0;  // consecutive sweeps that looked through its place
   double confidence = 0.0;
   std::int64_t first_tick = 0;
   std::int64_t last_seen_tick = 0;

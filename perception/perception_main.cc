@@ -3,7 +3,6 @@
 // CAMERA + POSE → MARBLES_CAMERA; MARBLE_EVENT removes collected marbles; MAP at 1 Hz of
 // simulation time; the map is written as PNG + YAML on exit with --map-out.
 #include <CLI/CLI.hpp>
-#include <deque>
 #include <map>
 #include <marblebot/image_t.hpp>
 #include <marblebot/laser_scan_t.hpp>
@@ -19,6 +18,7 @@
 #include "common/scan_message.h"
 #include "common/world.h"
 #include "perception/pipeline.h"
+#include "perception/sensor_pairing.h"
 
 namespace {
 
@@ -55,11 +55,35 @@ marble_t toMessage(int id, const Vec2& world, const Pose2D& robot, double radius
   return m;
 }
 
+// Bad input of each kind (channel.kind, e.g. SCAN.beam_count), counted apart so that the
+// HEARTBEAT state and the exit log tell what was dropped.
+class DropCounts {
+ public:
+  // Counts one; true when it is worth a log line (the first of a kind and every 100th).
+  bool add(const std::string& channel, const std::string& kind) {
+    return counts_[channel + "." + kind]++ % 100 == 0;
+  }
+  std::int64_t of(const std::string& channel, const std::string& kind) const {
+    const auto it = counts_.find(channel + "." + kind);
+    return it == counts_.end() ? 0 : it->second;
+  }
+  // "CAMERA.size=1 SCAN.beam_count=2", sorted by name; empty when nothing was dropped.
+  std::string summary() const {
+    std::string out;
+    for (const auto& [name, n] : counts_)
+      out += (out.empty() ? "" : " ") + name + "=" + std::to_string(n);
+    return out;
+  }
+
+ private:
+  std::map<std::string, std::int64_t> counts_;
+};
+
 class PerceptionNode {
  public:
   PerceptionNode(LcmNode* node, PipelineConfig config, std::string pose_channel)
-      : node_(*node), pipeline_(std::move(config)) {
-    node_.subscribe<pose2d_t>(pose_channel, [this](const pose2d_t& m) { onPose(m); });
+      : node_(*node), pose_channel_(std::move(pose_channel)), pipeline_(std::move(config)) {
+    node_.subscribe<pose2d_t>(pose_channel_, [this](const pose2d_t& m) { onPose(m); });
     node_.subscribe<laser_scan_t>("SCAN", [this](const laser_scan_t& m) { onScan(m); });
     node_.subscribe<image_t>("CAMERA", [this](const image_t& m) { onImage(m); });
     node_.subscribe<marble_event_t>("MARBLE_EVENT",
@@ -67,54 +91,49 @@ class PerceptionNode {
   }
 
   const Pipeline& pipeline() const { return pipeline_; }
+  const DropCounts& drops() const { return drops_; }
 
  private:
-  // Bad input is counted and dropped; the first of each kind and every 100th are logged.
-  void drop(const std::string& channel, const std::string& why) {
+  // Bad input is counted (HEARTBEAT `dropped`, and per kind in its state) and dropped.
+  void drop(const std::string& channel, const std::string& kind, const std::string& why) {
     node_.countDropped();
-    if (drops_[channel]++ % 100 == 0) {
-      logWarn("dropped ", channel, " (", drops_[channel], " so far): ", why);
+    if (drops_.add(channel, kind)) {
+      logWarn("dropped ", channel, " (", drops_.of(channel, kind), " of kind ", kind,
+              " so far): ", why);
     }
+    node_.setState("running; dropped " + drops_.summary());
   }
 
   void onPose(const pose2d_t& m) {
     if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
-      drop("POSE", "x/y/theta: not finite");
-      return;
+      return drop(pose_channel_, "not_finite", "x/y/theta: not finite");
     }
-    poses_[m.tick] = Pose2D{m.x, m.y, m.theta};
-    while (poses_.size() > 200) poses_.erase(poses_.begin());
-    processReady();
+    pairing_.addPose(m.tick, Pose2D{m.x, m.y, m.theta});
+    act();
   }
 
+  // (LCM's decoder sizes `ranges` and `data` from nranges and size, so those agree.)
   void onScan(const laser_scan_t& m) {
     perception::Scan scan = fromMessage(m);
-    if (m.nranges != static_cast<int>(m.ranges.size())) {
-      drop("SCAN", "nranges: does not match the ranges");
-      return;
+    if (auto problem = checkScan(scan, pipeline_.config())) {
+      return drop("SCAN", problem->kind, problem->why);
     }
-    if (auto why = checkScan(scan, pipeline_.config().expected_beams)) {
-      drop("SCAN", *why);
-      return;
+    if (!pairing_.addScan(m.tick)) {
+      return drop("SCAN", "duplicate", "tick " + std::to_string(m.tick) + " came before");
     }
-    scans_.push_back({m.tick, m.utime, std::move(scan)});
-    processReady();
+    scans_[{pairing_.restarts(), m.tick}] = std::move(scan);
+    act();
   }
 
   void onImage(const image_t& m) {
-    const CameraFrame f = toFrame(m);
-    const auto& c = pipeline_.config();
-    if (m.size != static_cast<int>(m.data.size())) {
-      drop("CAMERA", "size: does not match the data");
-      return;
+    if (auto problem = checkFrame(toFrame(m), m.pixel_format, m.data.size(), pipeline_.config())) {
+      return drop("CAMERA", problem->kind, problem->why);
     }
-    if (auto why =
-            checkFrame(f, m.pixel_format, m.data.size(), c.expected_width, c.expected_height)) {
-      drop("CAMERA", *why);
-      return;
+    if (!pairing_.addFrame(m.tick)) {
+      return drop("CAMERA", "duplicate", "tick " + std::to_string(m.tick) + " came before");
     }
-    frames_.push_back(m);
-    processReady();
+    frames_[{pairing_.restarts(), m.tick}] = m;
+    act();
   }
 
   void onEvent(const marble_event_t& m) {
@@ -123,41 +142,34 @@ class PerceptionNode {
     }
   }
 
-  // The pose of `tick`, or the latest earlier one once a newer pose shows it will not come.
-  std::optional<Pose2D> poseAt(std::int64_t tick) const {
-    const auto it = poses_.find(tick);
-    if (it != poses_.end()) return it->second;
-    if (poses_.empty() || poses_.rbegin()->first < tick) return std::nullopt;
-    auto before = poses_.upper_bound(tick);
-    if (before == poses_.begin()) return poses_.begin()->second;
-    return std::prev(before)->second;
-  }
-
-  void processReady() {
-    while (!scans_.empty()) {
-      auto pose = poseAt(scans_.front().tick);
-      if (!pose) {
-        if (scans_.size() <= 5) break;
-        drop("SCAN", "no pose for tick " + std::to_string(scans_.front().tick));
-        scans_.pop_front();
-        continue;
+  // Does what the pairing decided, in its order.
+  void act() {
+    for (const PairingEvent& e : pairing_.takeEvents()) {
+      const Key key{e.stream, e.tick};
+      const char* channel = e.sensor == Sensor::kScan ? "SCAN" : "CAMERA";
+      switch (e.action) {
+        case PairingEvent::Action::kRestart:
+          // A simulator reset (fresh marbles) or a log played again: the marble list
+          // starts over; the map, of the same world, is kept.
+          logInfo("tick went back to ", e.tick,
+                  ": the sensor stream restarted, fused marbles cleared");
+          pipeline_.fusion() = MarbleFusion(pipeline_.config().fusion);
+          break;
+        case PairingEvent::Action::kDrop:
+          drop(channel, e.kind, e.why);
+          scans_.erase(key);
+          frames_.erase(key);
+          break;
+        case PairingEvent::Action::kProcess:
+          if (e.sensor == Sensor::kScan) {
+            handleScan(e.tick, scans_.at(key), e.pose);
+            scans_.erase(key);
+          } else {
+            handleFrame(frames_.at(key), e.pose);
+            frames_.erase(key);
+          }
+          break;
       }
-      PendingScan s = std::move(scans_.front());
-      scans_.pop_front();
-      handleScan(s, *pose);
-    }
-    // Frames of ticks already answered (or with their pose known) go now.
-    while (!frames_.empty()) {
-      const image_t& f = frames_.front();
-      auto pose = poseAt(f.tick);
-      if (!pose || f.tick > last_tick_) {
-        if (frames_.size() <= 5) break;
-        drop("CAMERA", "no scan/pose for tick " + std::to_string(f.tick));
-        frames_.pop_front();
-        continue;
-      }
-      handleFrame(f, *pose);
-      frames_.pop_front();
     }
   }
 
@@ -175,23 +187,11 @@ class PerceptionNode {
     node_.publish("MARBLES_CAMERA", out);
   }
 
-  struct PendingScan {
-    std::int64_t tick;
-    std::int64_t utime;
-    perception::Scan scan;
-  };
-
-  void handleScan(const PendingScan& s, const Pose2D& pose) {
-    last_tick_ = s.tick;
-    // The camera frame of this tick, when it came first, is fused before MARBLES goes out.
-    while (!frames_.empty() && frames_.front().tick <= s.tick) {
-      if (auto p = poseAt(frames_.front().tick)) handleFrame(frames_.front(), *p);
-      frames_.pop_front();
-    }
-    const ScanResult result = pipeline_.processScan(s.tick, s.scan, pose);
+  void handleScan(std::int64_t tick, const perception::Scan& scan, const Pose2D& pose) {
+    const ScanResult result = pipeline_.processScan(tick, scan, pose);
     line_list_t lines;
-    lines.utime = s.utime;
-    lines.tick = s.tick;
+    lines.utime = scan.utime;
+    lines.tick = tick;
     lines.frame = line_list_t::FRAME_ROBOT;
     lines.algorithm = algorithmName(pipeline_.config().line_algorithm);
     for (const Line& l : result.lines) {
@@ -210,8 +210,8 @@ class PerceptionNode {
     node_.publish("LINES", lines);
 
     marble_list_t lidar;
-    lidar.utime = s.utime;
-    lidar.tick = s.tick;
+    lidar.utime = scan.utime;
+    lidar.tick = tick;
     for (std::size_t i = 0; i < result.marbles.size(); ++i) {
       const LidarMarble& m = result.marbles[i];
       lidar.marbles.push_back(toMessage(static_cast<int>(i), m.world, pose, m.sphere_radius, 1.0,
@@ -221,8 +221,8 @@ class PerceptionNode {
     node_.publish("MARBLES_LIDAR", lidar);
 
     marble_list_t fused;
-    fused.utime = s.utime;
-    fused.tick = s.tick;
+    fused.utime = scan.utime;
+    fused.tick = tick;
     for (const MarbleTrack& t : pipeline_.fusion().confirmed()) {
       fused.marbles.push_back(
           toMessage(t.id, t.position, pose, t.radius, t.confidence, marble_t::SOURCE_FUSED));
@@ -230,12 +230,13 @@ class PerceptionNode {
     fused.nmarbles = static_cast<int>(fused.marbles.size());
     node_.publish("MARBLES", fused);
 
-    if (s.utime - last_map_utime_ >= 1000000 || last_map_utime_ < 0) {
-      publishMap(s.utime);
-      last_map_utime_ = s.utime;
+    if (scan.utime - last_map_utime_ >= 1000000 || last_map_utime_ < 0 ||
+        scan.utime < last_map_utime_) {
+      publishMap(scan.utime);
+      last_map_utime_ = scan.utime;
     }
-    node_.setLastTick(s.tick);
-    node_.setSimTime(s.utime);
+    node_.setLastTick(tick);
+    node_.setSimTime(scan.utime);
   }
 
   void publishMap(std::int64_t utime) {
@@ -252,13 +253,14 @@ class PerceptionNode {
     node_.publish("MAP", msg);
   }
 
+  using Key = std::pair<std::int64_t, std::int64_t>;  // (stream, tick), see SensorPairing
   LcmNode& node_;
+  std::string pose_channel_;
   Pipeline pipeline_;
-  std::map<std::int64_t, Pose2D> poses_;
-  std::deque<PendingScan> scans_;
-  std::deque<image_t> frames_;
-  std::map<std::string, std::int64_t> drops_;
-  std::int64_t last_tick_ = -1;
+  SensorPairing pairing_;
+  std::map<Key, perception::Scan> scans_;
+  std::map<Key, image_t> frames_;
+  DropCounts drops_;
   std::int64_t last_map_utime_ = -1;
 };
 
@@ -302,6 +304,10 @@ int main(int argc, char** argv) {
     logInfo("running: lines by ", algorithmName(config.line_algorithm), ", pose from ",
             pose_channel, ", map ", config.map.width, "x", config.map.height, " cells");
     node.spin();
+    const std::string drops = perception.drops().summary();
+    logInfo("stopping: ", node.counters().messages_in, " messages in, ",
+            node.counters().decode_errors,
+            " undecodable, dropped: ", drops.empty() ? "none" : drops);
     if (!map_out.empty()) {
       perception.pipeline().map().write(map_out);
       logInfo("map written to ", map_out, ".png and ", map_out, ".yaml");

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/input_error.h"
@@ -20,41 +21,61 @@ std::optional<LineAlgorithm> parseAlgorithm(const std::string& name) {
   return std::nullopt;
 }
 
-std::optional<std::string> checkScan(const Scan& scan, int expected_beams) {
-  if (scan.ranges.empty()) return "ranges: empty";
-  if (static_cast<int>(scan.ranges.size()) != expected_beams) {
-    return "ranges: " + std::to_string(scan.ranges.size()) + " beams, expected " +
-           std::to_string(expected_beams);
+std::optional<InputProblem> checkScan(const Scan& scan, const PipelineConfig& config) {
+  if (scan.ranges.empty()) return InputProblem{"empty", "ranges: empty"};
+  if (static_cast<int>(scan.ranges.size()) != config.expected_beams) {
+    return InputProblem{"beam_count", "ranges: " + std::to_string(scan.ranges.size()) +
+                                          " beams, expected " +
+                                          std::to_string(config.expected_beams)};
   }
   if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) ||
       scan.angle_increment <= 0.0) {
-    return "angle_increment: not a positive finite angle";
+    return InputProblem{"angles",
+                        "angle_min/angle_increment: not a finite start and a "
+                        "positive finite step"};
   }
-  if (!(scan.range_max > scan.range_min) || !(scan.range_min >= 0.0)) {
-    return "range_min/range_max: not an interval";
+  if (!(scan.range_max > scan.range_min) || !(scan.range_min >= 0.0) ||
+      !std::isfinite(scan.range_max)) {
+    return InputProblem{"range_limits", "range_min/range_max: not a finite interval >= 0"};
+  }
+  if (!std::isfinite(scan.mount.x()) || !std::isfinite(scan.mount.y()) ||
+      !(scan.mount_height >= 0.0) || !std::isfinite(scan.mount_height)) {
+    return InputProblem{"mount",
+                        "mount_x/mount_y/mount_height: not a finite position above "
+                        "the floor"};
   }
   // +inf is "no return" (an open view is legal); NaN or -inf everywhere is a broken sensor.
-  bool any_reading = false;
-  for (float r : scan.ranges) any_reading |= std::isfinite(r) || r == INFINITY;
-  if (!any_reading) return "ranges: no valid reading (all NaN)";
+  const bool any_reading = std::any_of(scan.ranges.begin(), scan.ranges.end(),
+                                       [](float r) { return std::isfinite(r) || r == INFINITY; });
+  if (!any_reading) return InputProblem{"no_reading", "ranges: no valid reading (all NaN)"};
   return std::nullopt;
 }
 
-std::optional<std::string> checkFrame(const CameraFrame& frame, int pixel_format,
-                                      std::size_t data_size, int expected_width,
-                                      int expected_height) {
-  if (pixel_format != 1) return "pixel_format: " + std::to_string(pixel_format) + ", expected RGB8";
-  if (frame.width != expected_width || frame.height != expected_height) {
-    return "width/height: " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-           ", expected " + std::to_string(expected_width) + "x" + std::to_string(expected_height);
+std::optional<InputProblem> checkFrame(const CameraFrame& frame, int pixel_format,
+                                       std::size_t data_size, const PipelineConfig& config) {
+  if (pixel_format != 1) {
+    return InputProblem{"pixel_format",
+                        "pixel_format: " + std::to_string(pixel_format) + ", expected RGB8"};
   }
-  if (frame.row_stride < 3 * frame.width) return "row_stride: shorter than 3 * width";
+  if (frame.width != config.expected_width || frame.height != config.expected_height) {
+    return InputProblem{"size", "width/height: " + std::to_string(frame.width) + "x" +
+                                    std::to_string(frame.height) + ", expected " +
+                                    std::to_string(config.expected_width) + "x" +
+                                    std::to_string(config.expected_height)};
+  }
+  if (frame.row_stride < 3 * frame.width) {
+    return InputProblem{"row_stride", "row_stride: shorter than 3 * width"};
+  }
   if (data_size < static_cast<std::size_t>(frame.row_stride) * frame.height) {
-    return "data: " + std::to_string(data_size) + " bytes, shorter than row_stride * height";
+    return InputProblem{
+        "data", "data: " + std::to_string(data_size) + " bytes, shorter than row_stride * height"};
   }
-  if (!(frame.fx > 0.0) || !(frame.fy > 0.0) || !std::isfinite(frame.cx) ||
-      !std::isfinite(frame.cy)) {
-    return "fx/fy/cx/cy: not valid intrinsics";
+  if (!(frame.fx > 0.0) || !(frame.fy > 0.0) || !std::isfinite(frame.fx) ||
+      !std::isfinite(frame.fy) || !std::isfinite(frame.cx) || !std::isfinite(frame.cy)) {
+    return InputProblem{"intrinsics", "fx/fy/cx/cy: not valid intrinsics"};
+  }
+  if (!std::isfinite(frame.mount_x) || !std::isfinite(frame.mount_height)) {
+    return InputProblem{"mount", "mount_x/mount_height: not finite"};
   }
   return std::nullopt;
 }
@@ -73,7 +94,11 @@ ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose
   const std::vector<ScanPoint> points = scanPoints(scan, robot);
   const std::vector<Segment> segments =
       splitSegments(points, scan.angle_increment, config_.segments);
-  result.marbles = detectLidarMarbles(segments, scan.mount, robot, config_.lidar);
+  // The beam height is the sweep's own (laser_scan_t.mount_height): it sets the section
+  // radius of a marble in the scan plane.
+  LidarMarbleConfig lidar = config_.lidar;
+  lidar.beam_height = scan.mount_height;
+  result.marbles = detectLidarMarbles(segments, scan.mount, robot, lidar);
 
   // Marble arcs are no walls: lines and the map leave their beams out.
   std::vector<bool> on_marble(scan.ranges.size(), false);

@@ -41,13 +41,23 @@ const char* algorithmName(LineAlgorithm algorithm);
 // "incremental" or "split_and_merge"; nullopt otherwise.
 std::optional<LineAlgorithm> parseAlgorithm(const std::string& name);
 
-// Why a sweep is unusable (nullopt = usable): wrong beam count, empty, no finite reading
-// at all while not every beam is a clean no-return, bad angles or range limits.
-std::optional<std::string> checkScan(const Scan& scan, int expected_beams);
-// Why a frame is unusable: wrong size, wrong format, short data, bad intrinsics.
-std::optional<std::string> checkFrame(const CameraFrame& frame, int pixel_format,
-                                      std::size_t data_size, int expected_width,
-                                      int expected_height);
+// Why a message is unusable: a short kind, so that the node counts each kind apart, and
+// one line naming the field.
+struct InputProblem {
+  std::string kind;
+  std::string why;
+};
+
+// Why a sweep is unusable (nullopt = usable). Kinds: "empty", "beam_count" (not
+// config.expected_beams), "angles", "range_limits", "mount" (position or height not
+// finite, height below the floor), "no_reading" (NaN or -inf everywhere; +inf everywhere
+// is a clean open view).
+std::optional<InputProblem> checkScan(const Scan& scan, const PipelineConfig& config);
+// Why a frame is unusable. Kinds: "pixel_format" (not RGB8), "size" (not the expected
+// width × height), "row_stride", "data" (shorter than row_stride × height), "intrinsics",
+// "mount".
+std::optional<InputProblem> checkFrame(const CameraFrame& frame, int pixel_format,
+                                       std::size_t data_size, const PipelineConfig& config);
 
 struct ScanResult {
   std::vector<Line> lines;  // robot frame

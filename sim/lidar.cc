@@ -121,6 +121,7 @@ LaserScan makeLaserScan(const LidarConfig& config, std::vector<float> ranges) {
   scan.range_min = config.range_min;
   scan.range_max = config.range_max;
   scan.mount = Vec2(config.mount_x, 0.0);
+  scan.mount_height = config.mount_height;
   scan.ranges = std::move(ranges);
   return scan;
 }

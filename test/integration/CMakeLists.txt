@@ -5,7 +5,17 @@
 set(NETNS_RUN ${CMAKE_SOURCE_DIR}/test/netns-run)
 
 # marblebot_integration_test(name TIMEOUT seconds COMMAND cmd args...)
+# A multi-step scenario goes in a script beside this file: an argument with a ';' (such as
+# bash -c "a; b") would be split into several by the list re-expansion below, so that only
+# its first clause ran. Such an argument is refused at configure time.
 function(marblebot_integration_test name)
+  math(EXPR last "${ARGC} - 1")
+  foreach(i RANGE 1 ${last})
+    if("${ARGV${i}}" MATCHES ";")
+      message(FATAL_ERROR "marblebot_integration_test(${name}): argument ${i} contains ';' "
+                          "and would be split; put the scenario in a script")
+    endif()
+  endforeach()
   cmake_parse_arguments(ARG "" "TIMEOUT" "COMMAND" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 60)

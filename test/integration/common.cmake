@@ -6,10 +6,10 @@ marblebot_warnings(lcm_probe)
 
 # A real publisher and subscriber process pair over UDP multicast in a private namespace.
 marblebot_integration_test(integration.lcm_pubsub TIMEOUT 30 COMMAND
-  bash -c "'$<TARGET_FILE:lcm_probe>' subscribe --count 20 & sub=$!; '$<TARGET_FILE:lcm_probe>' publish; pub=$?; wait $sub && exit $pub")
+  ${CMAKE_CURRENT_SOURCE_DIR}/lcm_pubsub.sh $<TARGET_FILE:lcm_probe>)
 
 # Without a multicast route a node says what is wrong and how to fix it, and exits 1.
 # Needs the private namespace (root) to remove the route; skipped (77) otherwise.
 marblebot_integration_test(integration.lcm_missing_route TIMEOUT 20 COMMAND
-  bash -c "ip route del 224.0.0.0/4 dev lo 2>/dev/null || exit 77; out=$('$<TARGET_FILE:lcm_probe>' publish 2>&1); rc=$?; echo \"$out\" | tail -1; [ $rc -eq 1 ] && echo \"$out\" | grep -q 'Fix: sudo ip link set lo multicast on && sudo ip route add 224.0.0.0/4 dev lo'")
+  ${CMAKE_CURRENT_SOURCE_DIR}/lcm_missing_route.sh $<TARGET_FILE:lcm_probe>)
 set_tests_properties(integration.lcm_missing_route PROPERTIES SKIP_RETURN_CODE 77)

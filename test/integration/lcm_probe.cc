@@ -1,7 +1,8 @@
-// lcm_probe publish|subscribe: a real publisher and subscriber process pair over UDP
-// multicast. The subscriber checks every decoded field, answers with an ACK once it has
-// `count` good messages, and exits 0; the publisher sends until it hears the ACK. The
-// ACK handshake is the synchronisation: nobody sleeps waiting for the other to start.
+// lcm_probe publish|subscribe|ping: a real publisher and subscriber process pair over UDP
+// multicast; ping publishes one PROBE_PING (a HEARTBEAT) and exits, for a script that waits
+// until a recorder has seen a message. The subscriber checks every decoded field, answers with an
+// ACK once it has `count` good messages, and exits 0; the publisher sends until it hears the ACK.
+// The ACK handshake is the synchronisation: nobody sleeps waiting for the other to start.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
@@ -70,13 +71,19 @@ int main(int argc, char** argv) {
   CLI::App app{"LCM publisher/subscriber probe for the multi-process tests."};
   std::string role, url;
   int count = 20;
-  app.add_option("role", role, "publish or subscribe")
+  app.add_option("role", role, "publish, subscribe or ping")
       ->required()
-      ->check(CLI::IsMember({"publish", "subscribe"}));
+      ->check(CLI::IsMember({"publish", "subscribe", "ping"}));
   app.add_option("--count", count, "messages the subscriber needs");
   marblebot::addLcmUrlOption(app, url);
   return marblebot::runMain("lcm_probe", app, argc, argv, [&] {
     marblebot::LcmNode node("lcm_probe_" + role, marblebot::resolveLcmUrl(url));
+    if (role == "ping") {
+      marblebot::heartbeat_t ping{};
+      ping.node = "lcm_probe";
+      node.publish("PROBE_PING", ping);
+      return 0;
+    }
     return role == "publish" ? publish(node, 100 * count) : subscribe(node, count);
   });
 }

@@ -1,13 +1,16 @@
 // perception_probe: drives a real marblebot-perception process over LCM. It publishes a
 // few ticks of POSE_TRUTH + SCAN + CAMERA of a hand-made scene (a wall 4 m ahead, a
 // marble in front of it, the same marble drawn in the camera frame), plus bad messages
-// (wrong beam count, all-NaN scan, wrong-size image), and checks the answers: LINES with
-// the wall, MARBLES_LIDAR and MARBLES_CAMERA with the marble, MARBLES with a stable id,
-// and a HEARTBEAT that counted the bad messages. Each tick is re-sent until its answer
+// (wrong beam count, all-NaN scan, empty scan, wrong-size image), and checks the answers:
+// LINES with the wall and MARBLES_LIDAR with the marble for every tick sent,
+// MARBLES_CAMERA with the marble, MARBLES with a stable id, and a HEARTBEAT whose state
+// counted each bad message as its own kind. Each tick is re-sent until its answer
 // arrives (the node may still be starting): the answers are the synchronisation.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <marblebot/heartbeat_t.hpp>
 #include <marblebot/image_t.hpp>
 #include <marblebot/laser_scan_t.hpp>
@@ -15,6 +18,8 @@
 #include <marblebot/marble_list_t.hpp>
 #include <marblebot/pose2d_t.hpp>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include "common/cli.h"
 #include "common/lcm_node.h"
@@ -68,6 +73,21 @@ image_t imageMessage(std::int64_t tick, int width = 320) {
   return m;
 }
 
+// The per-kind drop counts marblebot-perception puts in its HEARTBEAT state:
+// "running; dropped CAMERA.size=1 SCAN.beam_count=2".
+std::map<std::string, std::int64_t> dropKinds(const std::string& state) {
+  std::map<std::string, std::int64_t> kinds;
+  const auto at = state.find("dropped ");
+  if (at == std::string::npos) return kinds;
+  std::istringstream words(state.substr(at + 8));
+  std::string word;
+  while (words >> word) {
+    const auto eq = word.find('=');
+    if (eq != std::string::npos) kinds[word.substr(0, eq)] = std::stoll(word.substr(eq + 1));
+  }
+  return kinds;
+}
+
 pose2d_t poseMessage(std::int64_t tick) {
   pose2d_t p{};
   p.utime = tick * 100000;
@@ -94,25 +114,39 @@ int main(int argc, char** argv) {
       node.publish("PROBE_PING", poseMessage(0));
       return 0;
     }
-    std::int64_t lines_tick = -1, fused_tick = -1, camera_tick = -1;
-    bool lines_ok = true, lidar_ok = true, camera_ok = true;
+    // Per tick, whether each answer came and was right (a wrong answer is counted apart).
+    std::set<std::int64_t> lines_good, lidar_good, camera_good;
+    int lines_bad = 0, lidar_bad = 0, camera_bad = 0;
+    std::int64_t fused_tick = -1, camera_tick = -1;
     std::set<int> fused_ids;
     int fused_count = 0;
     std::int64_t dropped = 0;
+    std::map<std::string, std::int64_t> drop_kinds;
     node.subscribe<line_list_t>("LINES", [&](const line_list_t& m) {
-      lines_tick = std::max(lines_tick, m.tick);
       bool wall = false;
       for (const auto& l : m.lines) wall |= std::abs(l.r - 4.0) < 0.03 && std::abs(l.alpha) < 0.02;
-      lines_ok &= wall;
+      if (wall) {
+        lines_good.insert(m.tick);
+      } else {
+        ++lines_bad;
+      }
     });
     node.subscribe<marble_list_t>("MARBLES_LIDAR", [&](const marble_list_t& m) {
-      lidar_ok &= m.nmarbles == 1 &&
-                  std::hypot(m.marbles[0].x - kMarble.x(), m.marbles[0].y - kMarble.y()) < 0.03;
+      if (m.nmarbles == 1 &&
+          std::hypot(m.marbles[0].x - kMarble.x(), m.marbles[0].y - kMarble.y()) < 0.03) {
+        lidar_good.insert(m.tick);
+      } else {
+        ++lidar_bad;
+      }
     });
     node.subscribe<marble_list_t>("MARBLES_CAMERA", [&](const marble_list_t& m) {
       camera_tick = std::max(camera_tick, m.tick);
-      camera_ok &= m.nmarbles == 1 &&
-                   std::hypot(m.marbles[0].x - kMarble.x(), m.marbles[0].y - kMarble.y()) < 0.25;
+      if (m.nmarbles == 1 &&
+          std::hypot(m.marbles[0].x - kMarble.x(), m.marbles[0].y - kMarble.y()) < 0.25) {
+        camera_good.insert(m.tick);
+      } else {
+        ++camera_bad;
+      }
     });
     node.subscribe<marble_list_t>("MARBLES", [&](const marble_list_t& m) {
       fused_tick = std::max(fused_tick, m.tick);
@@ -120,22 +154,39 @@ int main(int argc, char** argv) {
       fused_count = m.nmarbles;
     });
     node.subscribe<heartbeat_t>("HEARTBEAT", [&](const heartbeat_t& h) {
-      if (h.node == "marblebot-perception") dropped = h.dropped;
+      if (h.node != "marblebot-perception") return;
+      dropped = h.dropped;
+      drop_kinds = dropKinds(h.state);
     });
+    // Every tick in [0, last] answered right on LINES and MARBLES_LIDAR, nothing wrong.
+    auto scansAnswered = [&](std::int64_t last) {
+      for (std::int64_t t = 0; t <= last; ++t) {
+        if (!lines_good.count(t) || !lidar_good.count(t)) return false;
+      }
+      return lines_bad == 0 && lidar_bad == 0;
+    };
+    auto report = [&](const char* label) {
+      std::cout << "perception_probe " << label << ": LINES right for " << lines_good.size()
+                << " ticks (" << lines_bad << " wrong), MARBLES_LIDAR " << lidar_good.size() << " ("
+                << lidar_bad << " wrong), MARBLES_CAMERA " << camera_good.size() << " ("
+                << camera_bad << " wrong), fused ids " << fused_ids.size() << " (last list "
+                << fused_count << "), last tick " << fused_tick << ", dropped " << dropped;
+      for (const auto& [kind, n] : drop_kinds) std::cout << ' ' << kind << '=' << n;
+      std::cout << '\n';
+    };
 
     if (mode == "listen") {
-      // Answers to a replayed log: wait (bounded) for the last tick's MARBLES.
-      // The node or this listener may start during the first playback: wait (bounded) until
-      // the answers show the whole story, the log being replayed meanwhile.
-      for (int k = 0; k < 6000 && (fused_tick < ticks - 1 || fused_ids.empty() || camera_tick < 0);
+      // Answers to a replayed log. The node or this listener may start during the first
+      // playback: wait (bounded) until the answers show the whole story, the log being
+      // replayed meanwhile.
+      for (int k = 0; k < 6000 && (!scansAnswered(ticks - 1) || fused_ids.empty() ||
+                                   camera_good.empty() || fused_tick < ticks - 1);
            ++k) {
         node.spinOnce(10);
       }
-      std::cout << "perception_probe listen: lines " << lines_ok << ", lidar " << lidar_ok
-                << ", camera " << camera_ok << " (last " << camera_tick << "), fused ids "
-                << fused_ids.size() << ", last tick " << fused_tick << '\n';
-      return lines_ok && lidar_ok && camera_ok && camera_tick >= 0 && fused_ids.size() == 1 &&
-                     fused_tick >= ticks - 1
+      report("listen");
+      return scansAnswered(ticks - 1) && !camera_good.empty() && camera_bad == 0 &&
+                     fused_ids.size() == 1 && fused_tick >= ticks - 1
                  ? 0
                  : 1;
     }
@@ -151,16 +202,26 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    // Bad input: the node must count and drop it and still answer the next good tick.
-    // The HEARTBEAT (1 Hz of wall time) reports the count; bad messages are re-sent with
-    // each round until it does, since UDP may lose a large frame.
+    // Bad input, one message of each kind per round: the node must count each as its own
+    // kind (HEARTBEAT state), drop it and still answer the next good tick. The HEARTBEAT
+    // (1 Hz of wall time) reports the counts; the round repeats until it does, since UDP
+    // may lose a large frame. Re-sent good ticks are counted as duplicates.
     laser_scan_t nan_scan = scanMessage(ticks, 200);
     for (auto& r : nan_scan.ranges) r = std::nanf("");
     laser_scan_t empty = scanMessage(ticks, 200);
     empty.ranges.clear();
     empty.nranges = 0;
     const std::int64_t next = ticks;
-    for (int round = 0; round < 100 && (fused_tick < next || dropped < 4); ++round) {
+    const std::vector<std::string> bad_kinds = {"SCAN.beam_count", "SCAN.no_reading", "SCAN.empty",
+                                                "CAMERA.size"};
+    auto allCounted = [&] {
+      for (const auto& kind : bad_kinds) {
+        if (!drop_kinds.count(kind)) return false;
+      }
+      return true;
+    };
+    int rounds = 0;
+    for (; rounds < 100 && (fused_tick < next || !allCounted()); ++rounds) {
       node.publish("SCAN", scanMessage(next, 150));
       node.publish("SCAN", nan_scan);
       node.publish("SCAN", empty);
@@ -169,11 +230,30 @@ int main(int argc, char** argv) {
       node.publish("SCAN", scanMessage(next, 200));
       for (int k = 0; k < 10; ++k) node.spinOnce(10);
     }
-    std::cout << "perception_probe: lines " << lines_ok << ", lidar " << lidar_ok << ", camera "
-              << camera_ok << ", fused ids " << fused_ids.size() << " (last list " << fused_count
-              << "), dropped " << dropped << ", last tick " << fused_tick << '\n';
-    const bool ok = lines_ok && lidar_ok && camera_ok && fused_ids.size() == 1 &&
-                    fused_count == 1 && dropped >= 4 && fused_tick >= next;
+    report("live");
+    bool ok = scansAnswered(next) && camera_bad == 0 && fused_ids.size() == 1 && fused_count == 1 &&
+              fused_tick >= next;
+    for (std::int64_t t = 0; t < ticks; ++t) ok &= camera_good.count(t) == 1;
+    // Each kind counted as that kind, at most once per round sent; nothing else dropped but
+    // re-sent ticks; the kinds add up to the total.
+    std::int64_t sum = 0;
+    for (const auto& [kind, n] : drop_kinds) {
+      sum += n;
+      const bool expected = std::find(bad_kinds.begin(), bad_kinds.end(), kind) != bad_kinds.end();
+      if (expected && (n < 1 || n > rounds)) {
+        std::cerr << "perception_probe: " << kind << " counted " << n << " times in " << rounds
+                  << " rounds\n";
+        ok = false;
+      }
+      if (!expected && kind != "SCAN.duplicate" && kind != "CAMERA.duplicate") {
+        std::cerr << "perception_probe: unexpected drops of kind " << kind << '\n';
+        ok = false;
+      }
+    }
+    if (!allCounted() || sum != dropped) {
+      std::cerr << "perception_probe: drop kinds missing or not adding up to " << dropped << '\n';
+      ok = false;
+    }
     return ok ? 0 : 1;
   });
 }

@@ -59,6 +59,27 @@ TEST(MarbleFusion, DroppedWhenTheLidarLooksThroughIt) {
   EXPECT_TRUE(fusion.tracks().empty());
 }
 
+TEST(MarbleFusion, OnlyConsecutiveLookThroughsRemoveATrack) {
+  MarbleFusion fusion;
+  fusion.addDetections(0, {at(3, 0)});
+  fusion.addDetections(1, {at(3, 0)});
+  const Scan empty = testing::makeScan({}, Pose2D{});  // looks through its place
+  // A wall at 2 m hides it: no look through, so the run of misses ends.
+  const Scan hidden = testing::makeScan({{{{2, -10}, {2, 10}}}, {}}, Pose2D{});
+  const int drops = fusion.config().drop_misses;
+  std::int64_t t = 2;
+  for (int round = 0; round < 5; ++round) {
+    for (int k = 0; k < drops - 1; ++k) fusion.checkScan(t++, empty, Pose2D{});
+    fusion.checkScan(t++, hidden, Pose2D{});
+  }
+  ASSERT_EQ(fusion.tracks().size(), 1u) << "misses spread over time must not add up";
+  EXPECT_EQ(fusion.tracks()[0].misses, 0);
+  for (int k = 0; k < drops - 1; ++k) fusion.checkScan(t++, empty, Pose2D{});
+  EXPECT_EQ(fusion.tracks()[0].misses, drops - 1);
+  fusion.checkScan(t++, empty, Pose2D{});
+  EXPECT_TRUE(fusion.tracks().empty());
+}
+
 TEST(MarbleFusion, KeptWhenHiddenOrOutOfView) {
   MarbleFusion fusion;
   fusion.addDetections(0, {at(3, 0), at(-3, 0.0)});

@@ -1,0 +1,265 @@
+// perception::Pipeline's YAML configuration, its input checks (checkScan, checkFrame, one
+// kind per defect) and its use of the sweep's own mount height.
+#include "perception/pipeline.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "common/input_error.h"
+#include "synthetic.h"
+#include "test/common/world_fixture.h"
+
+namespace marblebot::perception {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Each test writes its YAML into a folder of its own, removed afterwards.
+class PipelineConfigFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("marblebot_pipeline_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& text) const {
+    const std::string path = (dir_ / "perception.yaml").string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  // Loading `text` fails with an InputError naming the file and `field`.
+  void expectError(const std::string& text, const std::string& field, const std::string& words) {
+    const std::string path = write(text);
+    try {
+      loadPipelineConfig(path);
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const InputError& e) {
+      marblebot::testing::expectInputError(e, path, field, words);
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(PipelineConfigFile, EmptyFileGivesTheDefaults) {
+  const PipelineConfig c = loadPipelineConfig(write("{}\n"));
+  const PipelineConfig d;
+  EXPECT_EQ(c.line_algorithm, d.line_algorithm);
+  EXPECT_EQ(c.expected_beams, d.expected_beams);
+  EXPECT_EQ(c.lines.min_points, d.lines.min_points);
+  EXPECT_EQ(c.lidar.min_points, d.lidar.min_points);
+  EXPECT_EQ(c.fusion.drop_misses, d.fusion.drop_misses);
+  EXPECT_EQ(c.map.width, d.map.width);
+  EXPECT_DOUBLE_EQ(c.lines.noise_sigma, d.lines.noise_sigma);
+}
+
+TEST_F(PipelineConfigFile, EveryKeyIsRead) {
+  const PipelineConfig c = loadPipelineConfig(write(R"(line_algorithm: incremental
+lidar_noise_sigma: 0.03
+expected_beams: 180
+expected_width: 640
+expected_height: 480
+lines: {theta_max: 0.004, theta_sigmas: 2.5, distance_base: 0.03, min_points: 7, min_length: 0.4}
+marbles: {sphere_radius: 0.6, lidar_min_points: 6, camera_min_inliers: 11}
+fusion: {gate: 0.7, confirm_hits: 3, drop_misses: 6}
+map: {resolution: 0.05, width: 300, height: 200, origin: [-7.5, -5.0]}
+)"));
+  EXPECT_EQ(c.line_algorithm, LineAlgorithm::kIncremental);
+  EXPECT_DOUBLE_EQ(c.lines.noise_sigma, 0.03);
+  EXPECT_DOUBLE_EQ(c.lidar.noise_sigma, 0.03);  // one σ for both
+  EXPECT_EQ(c.expected_beams, 180);
+  EXPECT_EQ(c.expected_width, 640);
+  EXPECT_EQ(c.expected_height, 480);
+  EXPECT_DOUBLE_EQ(c.lines.theta_max, 0.004);
+  EXPECT_DOUBLE_EQ(c.lines.theta_sigmas, 2.5);
+  EXPECT_DOUBLE_EQ(c.lines.distance_base, 0.03);
+  EXPECT_EQ(c.lines.min_points, 7);
+  EXPECT_DOUBLE_EQ(c.lines.min_length, 0.4);
+  EXPECT_DOUBLE_EQ(c.lidar.sphere_radius, 0.6);
+  EXPECT_DOUBLE_EQ(c.camera.sphere_radius, 0.6);  // one radius for both
+  EXPECT_EQ(c.lidar.min_points, 6);
+  EXPECT_EQ(c.camera.min_inliers, 11);
+  EXPECT_DOUBLE_EQ(c.fusion.gate, 0.7);
+  EXPECT_EQ(c.fusion.confirm_hits, 3);
+  EXPECT_EQ(c.fusion.drop_misses, 6);
+  EXPECT_DOUBLE_EQ(c.map.resolution, 0.05);
+  EXPECT_EQ(c.map.width, 300);
+  EXPECT_EQ(c.map.height, 200);
+  EXPECT_DOUBLE_EQ(c.map.origin.x(), -7.5);
+  EXPECT_DOUBLE_EQ(c.map.origin.y(), -5.0);
+}
+
+TEST_F(PipelineConfigFile, BadValuesNameTheFileAndTheKey) {
+  expectError("line_algorithm: hough\n", "line_algorithm", "incremental or split_and_merge");
+  expectError("lidar_noise_sigma: -0.01\n", "lidar_noise_sigma", ">= 0");
+  expectError("lidar_noise_sigma: loud\n", "lidar_noise_sigma", "not a valid value");
+  expectError("expected_beams: 0\n", "expected_beams", "> 0");
+  expectError("lines: {min_points: many}\n", "lines.min_points", "not a valid value");
+  expectError("marbles: {sphere_radius: [1]}\n", "marbles.sphere_radius", "not a valid value");
+  expectError("fusion: {drop_misses: 1.5}\n", "fusion.drop_misses", "not a valid value");
+  expectError("map: {origin: here}\n", "map.origin", "expected [x, y]");
+  expectError("map: {width: 0}\n", "map", "width");
+  expectError("map: {resolution: 0}\n", "map", "resolution");
+}
+
+TEST_F(PipelineConfigFile, UnreadableOrNotYaml) {
+  const std::string missing = (dir_ / "none.yaml").string();
+  try {
+    loadPipelineConfig(missing);
+    ADD_FAILURE() << "no error for a missing file";
+  } catch (const InputError& e) {
+    marblebot::testing::expectInputError(e, missing, "", "cannot read");
+  }
+  expectError("lines: [unclosed\n", "", "not YAML");
+}
+
+// A good sweep of the default lidar: a wall 4 m ahead.
+Scan goodScan() { return testing::makeScan({{{{4.0, -10}, {4.0, 10}}}, {}}, Pose2D{}); }
+
+std::string scanKind(const Scan& scan, const PipelineConfig& config = {}) {
+  const auto problem = checkScan(scan, config);
+  return problem ? problem->kind : "ok";
+}
+
+TEST(CheckScan, EachDefectIsItsOwnKind) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(scanKind(goodScan()), "ok");
+  Scan s = goodScan();
+  s.ranges.clear();
+  EXPECT_EQ(scanKind(s), "empty");
+  s = goodScan();
+  s.ranges.resize(150);
+  EXPECT_EQ(scanKind(s), "beam_count");
+  PipelineConfig other;
+  other.expected_beams = 150;
+  EXPECT_EQ(scanKind(s, other), "ok");
+  s = goodScan();
+  s.angle_increment = 0.0;
+  EXPECT_EQ(scanKind(s), "angles");
+  s = goodScan();
+  s.angle_min = nan;
+  EXPECT_EQ(scanKind(s), "angles");
+  s = goodScan();
+  s.range_min = 10.0;
+  s.range_max = 1.0;
+  EXPECT_EQ(scanKind(s), "range_limits");
+  s = goodScan();
+  s.range_min = -0.1;
+  EXPECT_EQ(scanKind(s), "range_limits");
+  s = goodScan();
+  s.range_max = inf;
+  EXPECT_EQ(scanKind(s), "range_limits");
+  s = goodScan();
+  s.mount_height = nan;
+  EXPECT_EQ(scanKind(s), "mount");
+  s = goodScan();
+  s.mount_height = -0.4;
+  EXPECT_EQ(scanKind(s), "mount");
+  s = goodScan();
+  s.mount = Vec2(nan, 0.0);
+  EXPECT_EQ(scanKind(s), "mount");
+  s = goodScan();
+  for (float& r : s.ranges) r = nan;
+  EXPECT_EQ(scanKind(s), "no_reading");
+  for (float& r : s.ranges) r = -inf;
+  EXPECT_EQ(scanKind(s), "no_reading");
+}
+
+TEST(CheckScan, OpenViewAndSomeNanAreUsable) {
+  Scan s = goodScan();
+  for (float& r : s.ranges) r = std::numeric_limits<float>::infinity();  // REP 117: no return
+  EXPECT_EQ(scanKind(s), "ok");
+  s = goodScan();
+  for (std::size_t i = 0; i < s.ranges.size(); i += 2) s.ranges[i] = std::nanf("");
+  EXPECT_EQ(scanKind(s), "ok");
+}
+
+TEST(CheckScan, TheReasonNamesTheField) {
+  Scan s = goodScan();
+  s.ranges.resize(150);
+  const auto problem = checkScan(s, PipelineConfig{});
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->why, "ranges: 150 beams, expected 200");
+}
+
+struct Frame {
+  CameraFrame frame;
+  std::vector<std::uint8_t> data;
+  int format = 1;
+  Frame() : data(3 * 320 * 240, 0) {
+    frame.width = 320;
+    frame.height = 240;
+    frame.row_stride = 3 * 320;
+    frame.fx = frame.fy = 277.0;
+    frame.cx = 160;
+    frame.cy = 120;
+    frame.rgb = data.data();
+  }
+  std::string kind() const {
+    const auto problem = checkFrame(frame, format, data.size(), PipelineConfig{});
+    return problem ? problem->kind : "ok";
+  }
+};
+
+TEST(CheckFrame, EachDefectIsItsOwnKind) {
+  EXPECT_EQ(Frame().kind(), "ok");
+  Frame f;
+  f.format = 2;
+  EXPECT_EQ(f.kind(), "pixel_format");
+  f = Frame();
+  f.frame.width = 300;
+  f.frame.row_stride = 900;
+  EXPECT_EQ(f.kind(), "size");
+  f = Frame();
+  f.frame.height = 200;
+  EXPECT_EQ(f.kind(), "size");
+  f = Frame();
+  f.frame.row_stride = 3 * 320 - 1;
+  EXPECT_EQ(f.kind(), "row_stride");
+  f = Frame();
+  f.data.resize(f.data.size() - 1);
+  EXPECT_EQ(f.kind(), "data");
+  f = Frame();
+  f.frame.row_stride = 3 * 320 + 4;  // padded rows need more data
+  EXPECT_EQ(f.kind(), "data");
+  f = Frame();
+  f.frame.fx = 0.0;
+  EXPECT_EQ(f.kind(), "intrinsics");
+  f = Frame();
+  f.frame.fy = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(f.kind(), "intrinsics");
+  f = Frame();
+  f.frame.cy = std::nan("");
+  EXPECT_EQ(f.kind(), "intrinsics");
+  f = Frame();
+  f.frame.mount_height = std::nan("");
+  EXPECT_EQ(f.kind(), "mount");
+}
+
+// A sphere of radius 0.5 cut by a beam plane 0.9 m up shows a 0.3 m circle: found only
+// when the pipeline takes the sweep's height (with 0.4 m it expects 0.49 m circles).
+TEST(Pipeline, UsesTheSweepsMountHeight) {
+  const double height = 0.9;
+  const double section = std::sqrt(0.25 - (height - 0.5) * (height - 0.5));
+  Scan scan = testing::makeScan({{}, {{Vec2(2.5, 0.0), section}}}, Pose2D{});
+  scan.mount_height = height;
+  Pipeline pipeline;
+  const ScanResult high = pipeline.processScan(0, scan, Pose2D{});
+  ASSERT_EQ(high.marbles.size(), 1u);
+  EXPECT_NEAR(high.marbles[0].world.x(), 2.5, 0.03);
+  EXPECT_NEAR(high.marbles[0].sphere_radius, 0.5, 0.05);
+  scan.mount_height = 0.4;
+  EXPECT_TRUE(Pipeline().processScan(0, scan, Pose2D{}).marbles.empty());
+}
+
+}  // namespace
+}  // namespace marblebot::perception
