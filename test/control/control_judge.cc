@@ -5,14 +5,16 @@
 //     writes a copy of world W whose robot starts where the scenario starts
 //   control_judge run --world W [goal source] [checks]
 //     publishes GOAL (refreshed with every POSE_TRUTH's utime, as a planner does) and
-//     judges the run from POSE_TRUTH, SIM_STATUS, MARBLE_EVENT, SCAN, DRIVE and HEARTBEAT;
-//     quits the simulator at the end; prints one JSON line; exit 0 pass, 1 fail.
+//     judges the run from POSE_TRUTH, MARBLE_EVENT, SCAN, DRIVE and HEARTBEAT; quits the
+//     simulator at the end and takes the wall collisions from the SIM_STATUS it sends on
+//     stopping; prints one JSON line; exit 0 pass, 1 fail.
 //
 // Goal sources: --scenario KIND:INDEX (eval_scenarios on W), --marble (marble 0 as the
 // simulator spawns it for W and --seed: the referee may read the truth), --random N
 // (N goals in free line of sight one after another, seeded), --goal X,Y.
 #include <yaml-cpp/yaml.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -109,7 +111,6 @@ struct Judge {
   std::size_t next = 0;
   std::int64_t utime = 0;
   mb::pose2d_t pose{};
-  std::int64_t collisions = 0;
   bool collected = false;
   std::set<std::int64_t> scan_ticks;
   std::int64_t drives = 0;
@@ -119,6 +120,11 @@ struct Judge {
   std::int64_t control_decode_errors = 0;
   std::int64_t control_dropped = 0;
   std::int64_t control_last_tick = -1;
+  std::int64_t control_beats = 0;  // HEARTBEATs of marblebot-control heard
+  bool garbage_sent = false;
+  bool sim_stopping = false;           // marblebot-sim's HEARTBEAT said "stopping"
+  bool final_status = false;           // a SIM_STATUS came after QUIT was sent
+  std::int64_t final_collisions = -1;  // wall collisions of that last SIM_STATUS
   double closest_goal = 1e9;
   double max_speed_before_stop = 0.0;
   std::string failure;
@@ -172,8 +178,16 @@ int runJudge(Judge& j, const std::string& url) {
       if (j.zero_after_stale >= 20) j.done = true;
     }
   });
-  node.subscribe<mb::sim_status_t>(
-      "SIM_STATUS", [&](const mb::sim_status_t& m) { j.collisions = m.wall_collisions; });
+  bool quit_sent = false;
+  // The 1 Hz SIM_STATUS of wall time may never come during a short run; the one that counts
+  // is the last, which marblebot-sim sends when it stops, just before its "stopping"
+  // HEARTBEAT (same socket, so in that order).
+  node.subscribe<mb::sim_status_t>("SIM_STATUS", [&](const mb::sim_status_t& m) {
+    if (quit_sent && !j.sim_stopping) {
+      j.final_status = true;
+      j.final_collisions = m.wall_collisions;
+    }
+  });
   node.subscribe<mb::marble_event_t>("MARBLE_EVENT", [&](const mb::marble_event_t& m) {
     if (m.collected && m.id == 0 && j.marble) {
       j.collected = true;
@@ -181,36 +195,74 @@ int runJudge(Judge& j, const std::string& url) {
     }
   });
   node.subscribe<mb::heartbeat_t>("HEARTBEAT", [&](const mb::heartbeat_t& m) {
+    if (m.node == "marblebot-sim" && m.state == "stopping" && quit_sent) j.sim_stopping = true;
     if (m.node != "marblebot-control") return;
+    ++j.control_beats;
     j.control_decode_errors = m.decode_errors;
     j.control_dropped = m.dropped;
     j.control_last_tick = m.last_tick;
   });
 
   // Garbage on control's inputs: bytes that decode as nothing, and a GOAL of unknown kind.
-  for (int i = 0; i < j.garble; ++i) {
-    const std::string junk = "not an lcm message " + std::to_string(i);
-    for (const char* channel : {"SCAN", "GOAL", "POSE_TRUTH"}) {
-      node.lcm().publish(channel, junk.data(), static_cast<unsigned>(junk.size()));
+  // Sent once control's HEARTBEAT is heard: it subscribes before its first HEARTBEAT, so
+  // none of it can arrive before control listens.
+  auto sendGarbage = [&] {
+    for (int i = 0; i < j.garble; ++i) {
+      const std::string junk = "not an lcm message " + std::to_string(i);
+      for (const char* channel : {"SCAN", "GOAL", "POSE_TRUTH"}) {
+        node.lcm().publish(channel, junk.data(), static_cast<unsigned>(junk.size()));
+      }
+      mb::nav_goal_t bad{};
+      bad.kind = 42;
+      node.publish("GOAL", bad);
     }
-    mb::nav_goal_t bad{};
-    bad.kind = 42;
-    node.publish("GOAL", bad);
-  }
+    j.garbage_sent = true;
+  };
 
+  // Bounded: by simulation time (POSE_TRUTH), and by silence: without a POSE_TRUTH for
+  // kSilence of wall time the simulator is gone or stuck, and the judge says so.
+  constexpr auto kSilence = std::chrono::seconds(10);
+  using Clock = std::chrono::steady_clock;
+  auto last_pose = Clock::now();
+  std::int64_t last_utime = -1;
   while (!j.done && node.spinOnce(100)) {
+    if (!j.garbage_sent && j.control_beats > 0) sendGarbage();
+    if (j.utime != last_utime) {
+      last_utime = j.utime;
+      last_pose = Clock::now();
+    } else if (Clock::now() - last_pose > kSilence) {
+      j.failure = "no POSE_TRUTH for 10 s of wall time";
+      break;
+    }
   }
-  // Let the last HEARTBEAT and SIM_STATUS in (1 Hz of wall time), then stop the simulator.
-  for (int i = 0; i < 15 && node.spinOnce(100);) ++i;
+  // Stop the simulator and wait for its last word: the final SIM_STATUS, then "stopping".
+  // QUIT goes again every second in case one is lost.
   mb::sim_control_t quit{};
   quit.utime = j.utime;
   quit.command = mb::sim_control_t::COMMAND_QUIT;
-  node.publish("SIM_CONTROL", quit);
+  quit_sent = true;
+  for (auto start = Clock::now(); !j.sim_stopping && Clock::now() - start < kSilence;) {
+    node.publish("SIM_CONTROL", quit);
+    for (int k = 0; k < 10 && !j.sim_stopping && node.spinOnce(100); ++k) {
+    }
+  }
+
+  // Control's counters after the run: the next HEARTBEAT it sends (1 Hz of wall time).
+  const std::int64_t beats = j.control_beats;
+  for (auto start = Clock::now(); j.control_beats == beats && Clock::now() - start < kSilence;) {
+    if (!node.spinOnce(100)) break;
+  }
+  if (j.control_beats == beats && j.failure.empty())
+    j.failure = "no HEARTBEAT of marblebot-control";
 
   if (j.marble && !j.collected) j.failure = "marble not collected";
   if (!j.marble && !j.reached_all && j.stop_goal_after < 0)
     j.failure = "goal " + std::to_string(j.next) + " not reached";
-  if (j.collisions > 0) j.failure = "wall collisions: " + std::to_string(j.collisions);
+  if (!j.sim_stopping || !j.final_status) {
+    j.failure = "no final SIM_STATUS from marblebot-sim after QUIT";
+  } else if (j.final_collisions > 0) {
+    j.failure = "wall collisions: " + std::to_string(j.final_collisions);
+  }
   if (j.untagged > 0) j.failure = "DRIVE with a tick no SCAN had: " + std::to_string(j.untagged);
   if (j.drives == 0) j.failure = "no DRIVE";
   if (j.stop_goal_after >= 0) {
@@ -221,7 +273,9 @@ int runJudge(Judge& j, const std::string& url) {
     if (j.max_speed_before_stop < 0.3)
       j.failure = "the robot was not driving before the GOAL stopped";
   }
-  if (j.garble > 0 && (j.control_decode_errors < 3 * j.garble || j.control_dropped < j.garble)) {
+  // Exactly what was sent: three undecodable messages and one bad GOAL per garble.
+  if (j.garble > 0 && (!j.garbage_sent || j.control_decode_errors != 3 * j.garble ||
+                       j.control_dropped != j.garble)) {
     j.failure = "garbage not counted by marblebot-control (decode errors " +
                 std::to_string(j.control_decode_errors) + ", dropped " +
                 std::to_string(j.control_dropped) + ")";
@@ -232,7 +286,7 @@ int runJudge(Judge& j, const std::string& url) {
                               {"goals_reached", j.next},
                               {"goals", j.goals.size()},
                               {"marble_collected", j.collected},
-                              {"collisions", j.collisions},
+                              {"collisions", j.final_collisions},
                               {"drives", j.drives},
                               {"scans", j.scan_ticks.size()},
                               {"control_decode_errors", j.control_decode_errors},

@@ -39,7 +39,15 @@ pids+=("$sim")
 pids+=("$!")
 
 status=0
-"$judge" run --world "$tmp/world.yaml" --seed "$seed" "$@" || status=$?
-wait "$sim" || true
+"$judge" run --world "$tmp/world.yaml" --seed "$seed" "$@" > "$tmp/judge.json" || status=$?
+wait "$sim" || { echo "control_scenario.sh: marblebot-sim exited with $?"; status=1; }
+echo "judge: $(cat "$tmp/judge.json")"
 echo "sim: $(cat "$tmp/sim.json")"
+# The judge's collision count is the simulator's own final one: its summary must agree.
+judged=$(grep -o '"collisions":-\?[0-9]*' "$tmp/judge.json" || true)
+summary=$(grep -o '"collisions":[0-9]*' "$tmp/sim.json" || true)
+if [ -z "$summary" ] || [ "$judged" != "$summary" ]; then
+  echo "control_scenario.sh: judge ($judged) and simulator summary ($summary) disagree on collisions"
+  status=1
+fi
 exit $status
