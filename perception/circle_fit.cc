@@ -28,7 +28,12 @@ std::optional<Circle> fitCircleKasa(std::span<const Vec2> points) {
 
 std::optional<Circle> solveKasaNormalEquations(const Eigen::Matrix3d& a, const Eigen::Vector3d& b,
                                                const Vec2& origin) {
-  const Eigen::Vector3d sol = a.ldlt().solve(b);
+  // Collinear points make `a` singular; LDLT would still return a finite least-squares
+  // answer (a huge, meaningless circle), so a vanishing pivot is a degenerate fit.
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(a);
+  const Eigen::Vector3d pivots = ldlt.vectorD().cwiseAbs();
+  if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) return std::nullopt;
+  const Eigen::Vector3d sol = ldlt.solve(b);
   if (!sol.allFinite()) return std::nullopt;
   const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
   const double r2 = centre.squaredNorm() - sol(2);

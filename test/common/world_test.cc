@@ -42,6 +42,36 @@ TEST_F(WorldLoading, AnswersRoomAndFreeSpaceQueries) {
   EXPECT_NEAR(rooms[0].centroid.y(), 1.0, 1e-9);
 }
 
+// Room lookup at the image's edges: every cell inside, the edge cells included, has its
+// label; one cell beyond any edge, or far beyond, is in no room (never a neighbouring
+// row's label or a read past the image).
+TEST_F(WorldLoading, RoomLookupStopsAtTheImageEdges) {
+  writeBoxImage("map.png", 30, 20);
+  cv::imwrite(path("rooms.png"), cv::Mat(20, 30, CV_8U, cv::Scalar(3)));  // walls labelled too
+  const World world = loadWorld(
+      writeText("edges.yaml",
+                "image: map.png\nresolution: 0.1\norigin: [-1.0, -2.0, 0.0]\n"
+                "rooms: rooms.png\nrobot: {start: [0.5, -1.0, 0]}\nmarbles: {count: 0}\n"));
+  // The image spans x in [-1, 2) and y in [-2, 0); cell centres 0.05 m inside the edges.
+  for (const Vec2& inside : {Vec2(-0.95, -1.95), Vec2(1.95, -1.95), Vec2(-0.95, -0.05),
+                             Vec2(1.95, -0.05), Vec2(0.5, -1.0)}) {
+    EXPECT_EQ(world.roomAt(inside), 3) << inside.transpose();
+  }
+  for (const Vec2& beyond :
+       {Vec2(-1.05, -1.0), Vec2(2.05, -1.0), Vec2(0.5, -2.05), Vec2(0.5, 0.05), Vec2(2.05, -1.95),
+        Vec2(-1.05, -0.05), Vec2(2.05, 0.05), Vec2(-1.05, -2.05), Vec2(-50.0, -1.0),
+        Vec2(0.5, 40.0), Vec2(60.0, -60.0)}) {
+    EXPECT_EQ(world.roomAt(beyond), 0) << beyond.transpose();
+  }
+  // The summary counts free cells only: the labelled wall ring is not room area.
+  const auto rooms = world.roomSummary();
+  ASSERT_EQ(rooms.size(), 1u);
+  EXPECT_EQ(rooms[0].label, 3);
+  EXPECT_NEAR(rooms[0].area, 28 * 18 * 0.01, 1e-9);
+  EXPECT_NEAR(rooms[0].centroid.x(), 0.5, 1e-9);
+  EXPECT_NEAR(rooms[0].centroid.y(), -1.0, 1e-9);
+}
+
 TEST_F(WorldLoading, NegateInvertsTheImage) {
   writeBoxImage("map.png", 40, 20);
   cv::Mat inverted = 255 - cv::imread(path("map.png"), cv::IMREAD_GRAYSCALE);

@@ -11,7 +11,7 @@
 
 #include "common/input_error.h"
 #include "control/controller.h"
-#include "test/control/synthetic_scan.h"
+#include "test/control/engine_file.h"
 
 namespace marblebot::control {
 namespace {

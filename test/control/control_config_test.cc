@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "common/input_error.h"
-#include "test/control/synthetic_scan.h"
+#include "test/control/engine_file.h"
 
 namespace marblebot::control {
 namespace {

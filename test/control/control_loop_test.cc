@@ -4,7 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test/control/synthetic_scan.h"
+#include "test/control/engine_file.h"
+#include "test/support/synthetic_scan.h"
 
 namespace marblebot::control {
 namespace {
@@ -18,7 +19,9 @@ struct LoopFixture : ::testing::Test {
     c.engine_path = testing::engineFile("obstacle_goal.fll");
     return c;
   }
-  Scan scanAt(std::int64_t k) const { return testing::ScanBuilder{}.build(k * kTick, k); }
+  Scan scanAt(std::int64_t k) const {
+    return marblebot::testing::makeScan({}, {}, 0.0, 1, 200, k * kTick, k);
+  }
   TimedPose poseAt(std::int64_t utime) const { return {utime, Pose2D{}, 0.0, 0.0}; }
   Goal goalAt(std::int64_t utime, GoalKind kind = GoalKind::kWaypoint) const {
     Goal g;

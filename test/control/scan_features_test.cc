@@ -4,16 +4,18 @@
 
 #include <limits>
 
-#include "test/control/synthetic_scan.h"
+#include "test/control/engine_file.h"
+#include "test/support/synthetic_scan.h"
 
 namespace marblebot::control {
 namespace {
 
-using testing::ScanBuilder;
+using marblebot::testing::makeScan;
+using marblebot::testing::SyntheticWorld;
 
 TEST(ScanFeatures, NoReturnsMeanFreeSpaceEverywhere) {
   const ScanFeatureConfig config;
-  const ScanFeatures f = extractScanFeatures(ScanBuilder{}.build(), config);
+  const ScanFeatures f = extractScanFeatures(makeScan({}), config);
   EXPECT_EQ(f.beams_used, 0);
   EXPECT_EQ(f.obstacle_distance, config.max_range);
   EXPECT_EQ(f.front, config.max_range);
@@ -22,9 +24,9 @@ TEST(ScanFeatures, NoReturnsMeanFreeSpaceEverywhere) {
 }
 
 TEST(ScanFeatures, NearestObstacleIsMeasuredFromTheRobotCentre) {
-  ScanBuilder world;
-  world.circles.push_back({{1.0, 1.0}, 0.2});
-  const ScanFeatures f = extractScanFeatures(world.build(), {});
+  SyntheticWorld world;
+  world.discs.push_back({{1.0, 1.0}, 0.2});
+  const ScanFeatures f = extractScanFeatures(makeScan(world), {});
   EXPECT_NEAR(f.obstacle_distance, std::sqrt(2.0) - 0.2, 0.02);
   EXPECT_NEAR(f.obstacle_bearing, M_PI / 4, 0.05);
   EXPECT_EQ(f.front, ScanFeatureConfig{}.max_range) << "outside the corridor ahead";
@@ -32,19 +34,19 @@ TEST(ScanFeatures, NearestObstacleIsMeasuredFromTheRobotCentre) {
 }
 
 TEST(ScanFeatures, FrontIsTheCorridorOfTheRobotsWidth) {
-  ScanBuilder world;
-  world.segments.push_back({{2.0, -0.1}, {2.0, 0.1}});  // narrow post dead ahead
-  world.segments.push_back({{1.0, 0.5}, {1.0, 0.9}});   // nearer, but beside the path
-  const ScanFeatures f = extractScanFeatures(world.build(), {});
+  SyntheticWorld world;
+  world.walls.push_back({{2.0, -0.1}, {2.0, 0.1}});  // narrow post dead ahead
+  world.walls.push_back({{1.0, 0.5}, {1.0, 0.9}});   // nearer, but beside the path
+  const ScanFeatures f = extractScanFeatures(makeScan(world), {});
   EXPECT_NEAR(f.front, 2.0, 0.01);
   EXPECT_NEAR(f.obstacle_distance, std::hypot(1.0, 0.5), 0.05);
 }
 
 TEST(ScanFeatures, ExcludedCircleBeamsAreNotObstacles) {
-  ScanBuilder world;
-  world.circles.push_back({{1.5, 0.0}, 0.5});
-  world.segments.push_back({{-2.0, -1.0}, {3.0, -1.0}});  // a wall on the right
-  const Scan scan = world.build();
+  SyntheticWorld world;
+  world.discs.push_back({{1.5, 0.0}, 0.5});
+  world.walls.push_back({{-2.0, -1.0}, {3.0, -1.0}});  // a wall on the right
+  const Scan scan = makeScan(world);
   const ScanFeatures with = extractScanFeatures(scan, {});
   const ScanFeatures without = extractScanFeatures(scan, {}, ExcludedCircle{{1.5, 0.0}, 0.65});
   EXPECT_NEAR(with.front, 1.0, 0.01);
@@ -54,8 +56,42 @@ TEST(ScanFeatures, ExcludedCircleBeamsAreNotObstacles) {
   EXPECT_LT(without.obstacle_bearing, -1.2);
 }
 
+// The side sectors are the beams whose angle lies in [side_min, side_max] (left) and its
+// mirror [-side_max, -side_min] (right), bounds included; each is the mean free range over
+// its beams. With the bounds set exactly on beam angles, a wall on one side only, and the
+// expected mean summed here beam by beam, an off-by-one beam or the wrong side shows.
+TEST(ScanFeatures, SideSectorsAreTheirBeamsBoundsIncluded) {
+  for (const double side : {1.0, -1.0}) {
+    SyntheticWorld world;
+    world.walls.push_back({{-8.0, side * 1.2}, {8.0, side * 1.2}});  // a wall on one side
+    const Scan scan = makeScan(world);
+    const auto angle = [&](int i) {
+      return scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    };
+    // Beams lo..hi: 0.35 .. 1.55 rad on the left, their mirror images on the right.
+    const int lo = side > 0 ? 115 : 199 - 160, hi = side > 0 ? 160 : 199 - 115;
+    ScanFeatureConfig config;
+    config.side_min_angle = side > 0 ? angle(lo) : -angle(hi);
+    config.side_max_angle = side > 0 ? angle(hi) : -angle(lo);
+    const auto free = [&](int i) {
+      if (!std::isfinite(scan.ranges[i])) return config.max_range;
+      const Vec2 p = scan.mount + scan.ranges[i] * Vec2(std::cos(angle(i)), std::sin(angle(i)));
+      return std::min(p.norm(), config.max_range);
+    };
+    double mean = 0.0;
+    for (int i = lo; i <= hi; ++i) mean += free(i);
+    mean /= hi - lo + 1;
+    ASSERT_NE(free(lo), free(hi)) << "the bound beams differ, so each one counts";
+    const ScanFeatures f = extractScanFeatures(scan, config);
+    EXPECT_NEAR(side > 0 ? f.left_space : f.right_space, mean, 1e-6) << "side " << side;
+    EXPECT_LT(side > 0 ? f.left_space : f.right_space, 2.5) << "side " << side;
+    EXPECT_EQ(side > 0 ? f.right_space : f.left_space, config.max_range)
+        << "nothing on the other side";
+  }
+}
+
 TEST(ScanFeatures, NanBeamsAreIgnoredAndShortBeamsAreHits) {
-  Scan scan = ScanBuilder{}.build();
+  Scan scan = makeScan({});
   scan.ranges[100] = std::numeric_limits<float>::quiet_NaN();
   scan.ranges[99] = 0.01f;  // below range_min: still a hit, at range_min
   const ScanFeatures f = extractScanFeatures(scan, {});
@@ -64,11 +100,11 @@ TEST(ScanFeatures, NanBeamsAreIgnoredAndShortBeamsAreHits) {
 }
 
 TEST(ScanFeatures, ScanProblemsAreNamed) {
-  Scan scan = ScanBuilder{}.build();
+  Scan scan = makeScan({});
   EXPECT_EQ(scanProblem(scan), nullptr);
   scan.angle_increment = 0.0;
   EXPECT_NE(scanProblem(scan), nullptr);
-  scan = ScanBuilder{}.build();
+  scan = makeScan({});
   scan.ranges.clear();
   EXPECT_NE(scanProblem(scan), nullptr);
 }

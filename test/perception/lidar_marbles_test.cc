@@ -126,5 +126,41 @@ TEST(LidarMarbles, TwoMarblesSideBySide) {
   ASSERT_EQ(found.size(), 2u);
 }
 
+// A window that takes in a beam or two of a touching wall or marble is refitted on the
+// marble's own points only: on exact ranges the centre and the free radius come out to
+// the millimetre, where the foreign beams would pull them by centimetres.
+TEST(LidarMarbles, TouchingNeighboursAreLeftOutOfTheFit) {
+  struct Case {
+    const char* what;
+    SyntheticWorld world;
+    std::vector<Vec2> centres;
+    Pose2D pose;
+  };
+  const Vec2 wall_marble(4.0 - kSection, 0.0);
+  const std::vector<Case> cases{
+      {"against a wall",
+       {{{{4, -10}, {4, 10}}}, {{wall_marble, kSection}}},
+       {wall_marble},
+       {0, 1.5, 0}},
+      {"against a wall, other side",
+       {{{{4, -10}, {4, 10}}}, {{wall_marble, kSection}}},
+       {wall_marble},
+       {0, -2.0, 0}},
+      {"side by side",
+       {{}, {{Vec2(3.0, kSection), kSection}, {Vec2(3.0, -kSection), kSection}}},
+       {Vec2(3.0, kSection), Vec2(3.0, -kSection)},
+       {}}};
+  for (const Case& c : cases) {
+    const auto found = detect(c.world, c.pose);
+    ASSERT_EQ(found.size(), c.centres.size()) << c.what;
+    for (const LidarMarble& m : found) {
+      double error = 1e9;
+      for (const Vec2& centre : c.centres) error = std::min(error, (m.world - centre).norm());
+      EXPECT_LT(error, 0.002) << c.what;
+      EXPECT_NEAR(m.section_radius, kSection, 0.002) << c.what;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace marblebot::perception

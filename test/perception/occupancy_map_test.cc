@@ -41,9 +41,16 @@ TEST(OccupancyMap, WallsOccupiedInteriorFreeOutsideUnknown) {
   EXPECT_EQ(map.classify(col, row), 0);
   ASSERT_TRUE(map.cellOf(Vec2(4.2, 4.2), &col, &row));
   EXPECT_EQ(map.classify(col, row), -1);
-  // Row 0 is the south edge: the wall y = -3 is row 20.
+  // Row 0 is the south edge (origin y = -5, 0.1 m cells), so rows count northwards: the
+  // wall y = -3 lies on the boundary of rows 19 and 20, and y = -3.02, just south of it,
+  // is row 19; the wall y = +3 is on the boundary of rows 79 and 80.
   ASSERT_TRUE(map.cellOf(Vec2(0.0, -3.0 - 0.02), &col, &row));
   EXPECT_EQ(row, 19);
+  EXPECT_EQ(col, 50);
+  int north_col = 0, north_row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(0.0, 3.0 + 0.02), &north_col, &north_row));
+  EXPECT_EQ(north_row, 80);
+  EXPECT_EQ(map.classify(north_col, north_row), 1);
   const auto percent = map.toPercent();
   EXPECT_GT(percent[static_cast<std::size_t>(row) * 100 + col], 65);
 }

@@ -1,81 +1,29 @@
-// Hand-made sensor data for the perception unit tests: a 200-beam sweep cast against
-// straight walls and circles by exact ray intersection, with optional Gaussian noise, and
-// camera frames with marbles drawn as discs by cv::circle.
+// Hand-made sensor data for the perception unit tests: lidar sweeps from the shared test
+// helper (test/support/synthetic_scan.h), and camera frames with marbles painted as their
+// exact silhouettes.
 #pragma once
 
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
-#include <random>
 #include <vector>
 
 #include "common/geometry.h"
 #include "perception/camera_marbles.h"
 #include "perception/scan_points.h"
+#include "test/support/synthetic_scan.h"
 
 namespace marblebot::perception::testing {
 
 using Vec3 = Eigen::Vector3d;
 
-struct Wall {
-  Vec2 a, b;
-};
-struct Disc {
-  Vec2 centre;
-  double radius = 0.49;
-};
-
-struct SyntheticWorld {
-  std::vector<Wall> walls;
-  std::vector<Disc> discs;
-};
-
-inline double rayWall(const Vec2& o, const Vec2& d, const Wall& w) {
-  const Vec2 e = w.b - w.a;
-  const double den = d.x() * e.y() - d.y() * e.x();
-  if (std::abs(den) < 1e-12) return std::numeric_limits<double>::infinity();
-  const Vec2 ao = w.a - o;
-  const double t = (ao.x() * e.y() - ao.y() * e.x()) / den;
-  const double s = (ao.x() * d.y() - ao.y() * d.x()) / den;
-  return t > 0 && s >= 0 && s <= 1 ? t : std::numeric_limits<double>::infinity();
-}
-
-inline double rayDisc(const Vec2& o, const Vec2& d, const Disc& c) {
-  const Vec2 oc = o - c.centre;
-  const double b = oc.dot(d), cc = oc.squaredNorm() - c.radius * c.radius;
-  const double disc = b * b - cc;
-  if (disc < 0) return std::numeric_limits<double>::infinity();
-  const double t = -b - std::sqrt(disc);
-  return t > 0 ? t : std::numeric_limits<double>::infinity();
-}
-
-// The default lidar of the reference robot (200 beams over 260°, mount 0.2 m ahead).
-inline Scan makeScan(const SyntheticWorld& world, const Pose2D& robot, double sigma = 0.0,
-                     unsigned seed = 1, int beams = 200) {
-  Scan scan;
-  scan.angle_min = -2.26889;
-  scan.angle_increment = (2.268899 + 2.26889) / (beams - 1);
-  scan.range_min = 0.08;
-  scan.range_max = 10.0;
-  scan.mount = Vec2(0.2, 0.0);
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, sigma > 0 ? sigma : 1.0);
-  const Vec2 origin = toParent(robot, scan.mount);
-  for (int i = 0; i < beams; ++i) {
-    const double a = robot.theta + scan.angle_min + scan.angle_increment * i;
-    const Vec2 d(std::cos(a), std::sin(a));
-    double t = std::numeric_limits<double>::infinity();
-    for (const Wall& w : world.walls) t = std::min(t, rayWall(origin, d, w));
-    for (const Disc& c : world.discs) t = std::min(t, rayDisc(origin, d, c));
-    if (t > scan.range_max) {
-      scan.ranges.push_back(std::numeric_limits<float>::infinity());
-      continue;
-    }
-    if (sigma > 0) t += noise(rng);
-    scan.ranges.push_back(static_cast<float>(std::clamp(t, scan.range_min, scan.range_max)));
-  }
-  return scan;
-}
+// The lidar sweeps: one helper for every part's tests (test/support/synthetic_scan.h).
+using marblebot::testing::Disc;
+using marblebot::testing::makeScan;
+using marblebot::testing::rayDisc;
+using marblebot::testing::rayWall;
+using marblebot::testing::SyntheticWorld;
+using marblebot::testing::Wall;
 
 // A 320 × 240 frame of the reference camera: grey floor and wall, nothing blue.
 struct SyntheticImage {

@@ -1,8 +1,15 @@
 # Unit tests of the simulator core (in-process, no LCM): physics, drive, marbles, config.
 marblebot_test(sim_core_test
   SOURCES drive_test.cc drive_script_test.cc wall_boxes_test.cc marble_spawn_test.cc
-          physics_test.cc config_test.cc simulator_sensing_test.cc
+          physics_test.cc config_test.cc simulator_sensing_test.cc odometry_test.cc
   DEPS marblebot_sim)
+
+# The simulator's state as LCM messages (sim/messages.cc, compiled into the node).
+if(TARGET marblebot_sim_sensors)
+  marblebot_test(sim_messages_test
+    SOURCES messages_test.cc ${CMAKE_SOURCE_DIR}/sim/messages.cc
+    DEPS marblebot_sim marblebot::lcmtypes)
+endif()
 
 # Bad input files: one line naming the file and field, exit code 2 (before any LCM).
 if(TARGET marblebot-sim)

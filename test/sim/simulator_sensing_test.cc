@@ -85,11 +85,25 @@ TEST_F(SimulatorSensingTest, OdometryNoiseAndScaleErrorsDrift) {
   EXPECT_NEAR(exact.x, truth.x, 1e-3);
   EXPECT_NEAR(exact.theta, truth.theta, 1e-4);
 
-  SimConfig noisy = quietConfig();
-  noisy.odometry.slip_sigma = 0.01;
-  const auto [truth_n, odom_n] = drive(noisy);
-  EXPECT_NE(odom_n.x, truth_n.x);
+  // Slip noise: the heading error is a sum of per-step slips, so with the same seed (the
+  // same draws) it scales with slip_sigma, and it is well above the exact odometry's.
+  auto slipped = [&](double sigma) {
+    SimConfig noisy = quietConfig();
+    noisy.odometry.slip_sigma = sigma;
+    return drive(noisy);
+  };
+  const auto [truth_n, odom_n] = slipped(0.01);
+  const auto [truth_4, odom_4] = slipped(0.04);
+  const double exact_error = std::abs(exact.theta - truth.theta);
+  const double error_1 = std::abs(odom_n.theta - truth_n.theta);
+  const double error_4 = std::abs(odom_4.theta - truth_4.theta);
+  EXPECT_EQ(truth_4.x, truth_n.x) << "odometry noise never moves the robot";
+  EXPECT_GT(error_1, 10 * exact_error + 1e-4) << "slip makes the heading drift";
+  EXPECT_NEAR(error_4 / error_1, 4.0, 0.4) << "drift in proportion to slip_sigma";
   EXPECT_NEAR(odom_n.x, truth_n.x, 0.05);  // zero-mean slip at 250 Hz averages out
+  const auto [truth_again, odom_again] = slipped(0.01);
+  EXPECT_EQ(odom_again.x, odom_n.x) << "same seed, same draws";
+  EXPECT_EQ(odom_again.theta, odom_n.theta);
 
   // A left wheel read 1 % fast: the odometry believes it turns right by about
   // 0.01 * 4.75 m / 0.34 m = 0.14 rad over the run (the true heading stays 0).
