@@ -153,5 +153,21 @@ TEST_F(BadWorld, ToolExitsWithCodeTwoAndOneLine) {
   EXPECT_NE(line.find(bad + ": resolution: expected a number"), std::string::npos) << line;
 }
 
+TEST_F(BadWorld, ZeroResolution) {
+  writeBoxImage("map.png", 40, 20);
+  const auto file = writeText("w.yaml", "image: map.png\nresolution: 0\norigin: [0, 0, 0]\n");
+  testing::expectInputError(loadError(file), file, "resolution", "must be > 0");
+}
+
+// The bounds themselves are allowed: occupied_thresh 1 and free_thresh equal to it.
+TEST_F(BadWorld, ThresholdsAtTheirBoundsAreAccepted) {
+  writeBoxImage("map.png", 40, 20);
+  const auto file = writeText("w.yaml",
+                              "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                              "occupied_thresh: 1.0\nfree_thresh: 1.0\n"
+                              "robot: {start: [1.0, 1.0, 0]}\nmarbles: {count: 0}\n");
+  EXPECT_NO_THROW(loadWorld(file));
+}
+
 }  // namespace
 }  // namespace marblebot

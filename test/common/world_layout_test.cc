@@ -293,5 +293,13 @@ TEST_F(WorldLayoutFile, DrawToolWritesBothImages) {
   EXPECT_EQ(rooms.at<std::uint8_t>(5, 41), 2);
 }
 
+TEST_F(WorldLayoutFile, DoorwayWithThreeRooms) {
+  const auto file =
+      writeText("w.layout.yaml",
+                kHeader + kRooms + "doorways:\n  - { rooms: [1, 2, 1], at: 1.5, width: 1 }\n");
+  testing::expectInputError(layoutError(file), file, "doorways[0].rooms",
+                            "expected two room labels");
+}
+
 }  // namespace
 }  // namespace marblebot

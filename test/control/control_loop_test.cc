@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "test/control/engine_file.h"
 #include "test/support/synthetic_scan.h"
 
@@ -110,6 +112,24 @@ TEST_F(LoopFixture, DeadmanStopsWhenScansStopAndRepeatsAtTheTickRate) {
   EXPECT_EQ(stops, 5) << "0.5..1.0 s: one stop per 0.1 s";
   loop.onScan(scanAt(10));
   EXPECT_FALSE(loop.onPose(poseAt(1'004'000)).has_value()) << "scans are back";
+}
+
+// The prediction moves along the pose's heading and turns at its yaw rate: heading +y at
+// 1 m/s for 0.2 s is 0.2 m north; turning at 1 rad/s the midpoint heading bends it left.
+// Seen through the goal (5, 0): its distance from the predicted pose.
+TEST_F(LoopFixture, PosePredictionFollowsTheHeadingAndTurn) {
+  loop.onGoal(goalAt(0));
+  loop.onPose({0, Pose2D{1.0, 2.0, std::numbers::pi / 2}, 1.0, 0.0});
+  const DriveOutput north = loop.onScan(scanAt(2));
+  ASSERT_TRUE(north.step);
+  EXPECT_NEAR(north.step->goal.distance, std::hypot(5.0 - 1.0, 2.2), 1e-9);
+
+  loop.onPose({0, Pose2D{0.0, 0.0, 0.0}, 1.0, 1.0});
+  const DriveOutput turning = loop.onScan(scanAt(2));
+  ASSERT_TRUE(turning.step);
+  const Vec2 p(0.2 * std::cos(0.1), 0.2 * std::sin(0.1));
+  EXPECT_NEAR(turning.step->goal.distance, (Vec2(5.0, 0.0) - p).norm(), 1e-9);
+  EXPECT_NEAR(turning.step->goal.bearing, wrapAngle(std::atan2(-p.y(), 5.0 - p.x()) - 0.2), 1e-9);
 }
 
 }  // namespace

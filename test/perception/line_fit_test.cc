@@ -99,5 +99,18 @@ TEST(LineFit, TransformToWorldFrame) {
   EXPECT_NEAR(world.alpha, std::numbers::pi / 2, 1e-9);
 }
 
+// The angle uncertainty needs one residual degree of freedom: none for two points, a
+// real value from three on (σ² = Σd² / (n − 2) over the spread along the line).
+TEST(LineFit, AlphaSigmaFromThreePointsOn) {
+  LineAccumulator acc;
+  acc.add(Vec2(0.0, 0.0));
+  acc.add(Vec2(1.0, 0.0));
+  EXPECT_EQ(acc.alphaSigma(), 0.0);
+  acc.add(Vec2(2.0, 0.03));
+  const double three = acc.alphaSigma();
+  EXPECT_GT(three, 1e-3);
+  EXPECT_LT(three, 0.1);
+}
+
 }  // namespace
 }  // namespace marblebot::perception

@@ -104,5 +104,30 @@ TEST(DistanceToObstacleTest, ExactToTheCellEdge) {
   EXPECT_NEAR(distanceToObstacle(grid, {1.0, 2.5}, 3.0), 1.0, 1e-12);
 }
 
+// A marble is placed uniformly inside its chosen cell, not at the cell centre or a corner:
+// over many marbles the offsets from the cell centre cover both signs on both axes and
+// never reach half a cell.
+TEST_F(MarbleSpawnTest, PositionsAreSpreadInsideTheirCell) {
+  const World world = loadWorld(writeValidWorld());
+  SpawnRules rules;
+  rules.count = 2;
+  rules.radius = 0.2;
+  const double res = world.grid.resolution();
+  double lo_x = 1, hi_x = -1, lo_y = 1, hi_y = -1;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    for (const auto& m : spawnMarbles(world, rules, seed)) {
+      const Vec2 off = m.position - world.grid.pixelCentre(world.grid.worldToPixel(m.position));
+      lo_x = std::min(lo_x, off.x() / res), hi_x = std::max(hi_x, off.x() / res);
+      lo_y = std::min(lo_y, off.y() / res), hi_y = std::max(hi_y, off.y() / res);
+    }
+  }
+  EXPECT_LT(lo_x, -0.3);
+  EXPECT_GT(hi_x, 0.3);
+  EXPECT_LT(lo_y, -0.3);
+  EXPECT_GT(hi_y, 0.3);
+  EXPECT_GE(lo_x, -0.5);
+  EXPECT_LE(hi_x, 0.5);
+}
+
 }  // namespace
 }  // namespace marblebot::sim
