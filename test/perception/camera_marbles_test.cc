@@ -73,6 +73,25 @@ TEST(CameraMarbles, CutByTheImageBorder) {
   EXPECT_NEAR(distanceOf(found[0]), 1.2, 0.08 * 1.2);
 }
 
+// A marble cut by the bottom edge only (the picture moved 60 rows down, the principal
+// point with it): the outline's pixels on the bottom row are the image's edge, not the
+// marble's, so they are left out of the fit and the detection says it touches the border.
+TEST(CameraMarbles, CutByTheBottomEdgeOnly) {
+  SyntheticImage image;
+  image.drawMarble(1.6, 0.0);  // rows 3 .. 185 of 240, centred on the principal point
+  cv::Mat shifted(image.rgb.size(), image.rgb.type(), cv::Scalar(128, 128, 128));
+  image.rgb(cv::Rect(0, 0, 320, 180)).copyTo(shifted(cv::Rect(0, 60, 320, 180)));
+  image.rgb = shifted;
+  CameraFrame frame = image.frame();
+  frame.cy = 180.0;
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(frame, Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(found[0].touches_border);
+  EXPECT_NEAR(distanceOf(found[0]), 1.6, 0.08 * 1.6);
+  EXPECT_NEAR(found[0].bearing, 0.0, 0.02);
+}
+
 TEST(CameraMarbles, OverlappingPairIsSeparated) {
   // The far marble first, the near one drawn over it, overlapping by about a third.
   struct Pair {
