@@ -112,6 +112,21 @@ TEST(CameraMarbles, OverlappingPairIsSeparated) {
   }
 }
 
+// One blob yields at most max_per_blob marbles: an overlapping pair is one blob, so a
+// limit of 1 keeps only the first cone found, and 2 finds both.
+TEST(CameraMarbles, AtMostMaxPerBlobFromOneBlob) {
+  SyntheticImage image;
+  image.drawMarble(6.0, 0.05);
+  image.drawMarble(3.0, -0.05);
+  for (const int limit : {1, 2}) {
+    CameraMarbleConfig config;
+    config.max_per_blob = limit;
+    CameraMarbleDetector detector(config);
+    EXPECT_EQ(detector.detect(image.frame(), Pose2D{}).size(), static_cast<std::size_t>(limit))
+        << "max_per_blob " << limit;
+  }
+}
+
 TEST(CameraMarbles, OccludedByAWall) {
   // A grey wall edge hides the right third of the marble.
   SyntheticImage image;
