@@ -1,1 +1,17 @@
-# planning: see ../DESIGN notes in docs/architecture.md; built by its issue.
+# planning: rooms (room graph, segmentation, export), planners and the mission, as one pure
+# library. A plain list of sources: append yours.
+marblebot_library(marblebot_planning
+  SOURCES
+    segmentation.cc
+    segmentation_score.cc
+    room_paths.cc
+    room_doorways.cc
+    room_graph.cc
+    room_export.cc
+    room_picture.cc
+  DEPS marblebot_common PkgConfig::OPENCV nlohmann_json::nlohmann_json)
+
+# marblebot-rooms: a world's room graph, segmentation score, CSV/JSON export, picture.
+marblebot_executable(marblebot-rooms
+  SOURCES rooms_tool.cc
+  DEPS marblebot_planning CLI11::CLI11)

@@ -111,6 +111,10 @@ RoomGraph buildRoomGraph(const World& world, const RoomGraphOptions& options = {
 RoomGraph buildRoomGraph(const GridMap& grid, const cv::Mat& labels, RoomSource source,
                          const RoomGraphOptions& options = {});
 
+// The grid rooms are built on: `grid` itself, or its nearest-neighbour upsampling by the
+// integer factor that brings it to at most max_resolution (m/px; ≤ 0: never upsample).
+GridMap workingGrid(const GridMap& grid, double max_resolution);
+
 // The room that contains the robot's start, or the nearest room to it; 0 if no rooms.
 int startRoom(const RoomGraph& graph, const Vec2& start);
 

@@ -5,6 +5,9 @@
 // seeds, because doorways and narrow passages vanish first. The threshold that gives the
 // most seeds of plausible area wins; its seeds are then grown over the free space by a
 // wavefront until they meet (in the doorways).
+//
+// Bormann scores unfurnished maps; ours have pillars, crates and desks, so small
+// free-standing obstacles are erased before the distance transform (max_furniture_area).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -16,8 +19,11 @@ namespace marblebot::planning {
 
 struct SegmentationParams {
   // The threshold sweep, metres of clearance (distance to the nearest non-free cell).
-  double min_threshold = 0.3;
-  double max_threshold = 4.0;
+  // Ties go to the lowest threshold (the largest seeds). Below 0.5 m no part is a room
+  // (nor are the reference plan's one-pixel strips outside its outer wall); 8 m is above
+  // the half-width of any room here, so the sweep passes every maximum.
+  double min_threshold = 0.5;
+  double max_threshold = 8.0;
   double threshold_step = 0.05;
   // A seed (the part of a room beyond the threshold) counts as a room when its area lies
   // in [min_seed_area, max_seed_area], m².
@@ -26,6 +32,12 @@ struct SegmentationParams {
   // Rooms whose grown area (m²) stays below this are merged into the neighbour they share
   // the longest boundary with (slivers left in corners and doorways).
   double min_room_area = 4.0;
+  // Free-standing obstacles (connected non-free parts, 8-neighbour, not touching the image
+  // border; box-like: filling half their bounding box or more, at most 2.5 times as long
+  // as wide, so no stretch of wall between two doorways) up to this area, m², are furniture: the
+  // distance transform sees through them, so a pillar does not split its room. They stay walls in
+  // the labels.
+  double max_furniture_area = 8.0;
 };
 
 struct Segmentation {
