@@ -25,8 +25,9 @@
 
 namespace marblebot::planning {
 
-// The Pioneer 2-DX chassis (0.445 × 0.277 m) is a disc of this radius about its centre.
-inline constexpr double kRobotRadius = 0.27;  // m
+// The robot's bounding disc about its centre: the chassis (0.445 × 0.277 m) reaches
+// 0.262 m, the wheels (radius 0.11 m at x = +0.1 m, y = ±0.17 m, 0.05 m wide) 0.287 m.
+inline constexpr double kRobotRadius = 0.29;  // m
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
 struct RoomGraphOptions {
