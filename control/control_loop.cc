@@ -1,5 +1,6 @@
 #include "control/control_loop.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace marblebot::control {
@@ -89,6 +90,21 @@ std::optional<DriveOutput> ControlLoop::onPose(const TimedPose& pose) {
   out.tick = last_scan_tick_;
   out.mode = Mode::kScanTimeout;
   return out;
+}
+
+std::optional<DriveOutput> ControlLoop::offerScan(const Scan& scan) {
+  if (!config_.wait_for_goal || goal_tick_ >= scan.tick) return onScan(scan);
+  held_scan_ = scan;
+  return std::nullopt;
+}
+
+std::optional<DriveOutput> ControlLoop::offerGoal(const Goal& goal, std::int64_t tick) {
+  onGoal(goal);
+  goal_tick_ = std::max(goal_tick_, tick);
+  if (!held_scan_ || goal_tick_ < held_scan_->tick) return std::nullopt;
+  const Scan scan = std::move(*held_scan_);
+  held_scan_.reset();
+  return onScan(scan);
 }
 
 }  // namespace marblebot::control

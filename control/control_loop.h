@@ -20,6 +20,8 @@ struct LoopConfig {
   double scan_timeout = 0.5;    // s of simulation time without a SCAN ⇒ stop
   double pose_max_age = 0.5;    // s; an older pose is not used
   double deadman_repeat = 0.1;  // s; while the deadman holds, a stop this often
+  // Lockstep with a planner (DESIGN.md): SCAN k is answered only once GOAL k is in.
+  bool wait_for_goal = false;
 };
 
 enum class Mode { kDriving, kArrived, kNoGoal, kStaleGoal, kNoPose, kScanTimeout };
@@ -50,6 +52,12 @@ class ControlLoop {
   // A stop when the deadman trips (and again every deadman_repeat while it holds).
   std::optional<DriveOutput> onPose(const TimedPose& pose);
 
+  // The lockstep pairing. Without wait_for_goal, offerScan answers at once (onScan) and
+  // offerGoal only stores the goal. With it, the scan is held until the GOAL of its tick
+  // (or a later one) is in; a newer scan replaces a held one (the sim moved on).
+  std::optional<DriveOutput> offerScan(const Scan& scan);
+  std::optional<DriveOutput> offerGoal(const Goal& goal, std::int64_t tick);
+
   const std::optional<Goal>& goal() const { return goal_; }
 
  private:
@@ -64,6 +72,8 @@ class ControlLoop {
   std::int64_t last_scan_tick_ = -1;
   std::optional<std::int64_t> first_pose_utime_;
   std::optional<std::int64_t> last_deadman_utime_;
+  std::optional<Scan> held_scan_;
+  std::int64_t goal_tick_ = -1;
 };
 
 }  // namespace marblebot::control

@@ -61,7 +61,7 @@ class ControlNode {
   void onScan(const mb::laser_scan_t& m) {
     ctl::Scan scan = mb::fromMessage(m);
     if (const char* problem = ctl::scanProblem(scan)) return drop(config_.channels.scan, problem);
-    publish(loop_.onScan(scan));
+    if (auto out = loop_.offerScan(scan)) publish(*out);
   }
 
   void onPose(const mb::pose2d_t& m) {
@@ -84,7 +84,7 @@ class ControlNode {
     goal.kind = static_cast<ctl::GoalKind>(m.kind);
     goal.position = mb::Vec2(m.x, m.y);
     goal.tolerance = m.tolerance;
-    loop_.onGoal(goal);
+    if (auto out = loop_.offerGoal(goal, m.tick)) publish(*out);
   }
 
   void publish(const ctl::DriveOutput& out) {
@@ -121,6 +121,7 @@ int main(int argc, char** argv) {
   std::string config_path;
   std::string engine;
   std::string pose_channel;
+  bool wait_goal = false;
   mb::addLcmUrlOption(app, url);
   app.add_option("--config", config_path, "YAML parameters (see control/control.yaml)");
   app.add_option(
@@ -128,11 +129,14 @@ int main(int argc, char** argv) {
       "FuzzyLite .fll engine (overrides the config; default " + ctl::defaultEnginePath() + ")");
   app.add_option("--pose-channel", pose_channel,
                  "pose source channel (overrides the config; default POSE_TRUTH)");
+  app.add_flag("--wait-goal", wait_goal,
+               "lockstep with a planner: answer SCAN k only once GOAL k is in");
   return mb::runMain(kName, app, argc, argv, [&] {
     ctl::ControlConfig config =
         config_path.empty() ? ctl::defaultControlConfig() : ctl::loadControlConfig(config_path);
     if (!engine.empty()) config.controller.engine_path = engine;
     if (!pose_channel.empty()) config.channels.pose = pose_channel;
+    if (wait_goal) config.loop.wait_for_goal = true;
     ControlNode node(config, mb::resolveLcmUrl(url));
     return node.run();
   });

@@ -109,5 +109,34 @@ TEST_F(LoopFixture, DeadmanStopsWhenScansStopAndRepeatsAtTheTickRate) {
   EXPECT_FALSE(loop.onPose(poseAt(1'004'000)).has_value()) << "scans are back";
 }
 
+TEST(ControlLoopLockstep, ScanKWaitsForGoalK) {
+  LoopConfig config;
+  config.wait_for_goal = true;
+  FuzzyController controller(LoopFixture::config());
+  ControlLoop loop(controller, config);
+  loop.onPose({3 * kTick, Pose2D{}, 0.0, 0.0});
+  Goal goal;
+  goal.kind = GoalKind::kWaypoint;
+  goal.position = Vec2(5.0, 0.0);
+  goal.utime = 2 * kTick;
+  EXPECT_FALSE(loop.offerGoal(goal, 2).has_value()) << "no scan held";
+  const Scan scan = testing::ScanBuilder{}.build(3 * kTick, 3);
+  EXPECT_FALSE(loop.offerScan(scan).has_value()) << "GOAL 3 is not in yet";
+  goal.utime = 3 * kTick;
+  const auto out = loop.offerGoal(goal, 3);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(out->tick, 3);
+  EXPECT_EQ(out->mode, Mode::kDriving) << "answered with GOAL 3";
+  // A goal that comes first lets its scan through at once.
+  goal.utime = 4 * kTick;
+  EXPECT_FALSE(loop.offerGoal(goal, 4).has_value());
+  EXPECT_TRUE(loop.offerScan(testing::ScanBuilder{}.build(4 * kTick, 4)).has_value());
+}
+
+TEST_F(LoopFixture, WithoutWaitingEveryScanIsAnsweredAtOnce) {
+  EXPECT_TRUE(loop.offerScan(scanAt(1)).has_value());
+  EXPECT_FALSE(loop.offerGoal(goalAt(kTick), 1).has_value());
+}
+
 }  // namespace
 }  // namespace marblebot::control
