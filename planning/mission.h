@@ -1,0 +1,180 @@
+// The mission: search every room, collect every marble seen, finish fast.
+//
+// Values in, values out, one step per tick (the node moves LCM messages in and out):
+//   in:  the room order (ROOM_PLAN, or a fallback after plan_wait), fused marbles
+//        (MARBLES: world frame, stable ids), collections (MARBLE_EVENT), the pose;
+//   out: the GOAL of this tick, the PATH when it changed, the MISSION status, log lines.
+//
+// How it runs:
+// - Rooms in order. A room's viewpoints (planning/viewpoints.h) are visited best first
+//   (most unseen cells per metre of travel) until the SeenGrid, updated every tick from the
+//   true sensor footprint along the driven path, covers `search_target` of the room's free
+//   cells; then the room is searched. A room already covered when its turn comes is
+//   searched at once.
+// - A marble in MARBLES that is neither collected nor given up diverts the robot: a path to
+//   it, the last stretch as a KIND_MARBLE goal (control drives into it; the simulator
+//   collects it on touch). Then the search resumes where it was.
+// - Every target is reached along a planned path (PathPlanner), followed with a lookahead
+//   waypoint. No progress for `blocked_time`, or off the path: replan; after
+//   `max_replans` the target is given up. A target the planner rejects (in a wall,
+//   unreachable) is given up at once. Every give-up is a log line naming the target, and
+//   MISSION's state says "unreachable" on that tick; the mission moves on.
+// - Done when every room is searched (or given up) and no seen marble is left, or when the
+//   simulator reports none remaining. Failed when the time budget is out.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "planning/coverage.h"
+#include "planning/path_planner.h"
+#include "planning/room_graph.h"
+#include "planning/viewpoints.h"
+
+namespace marblebot::planning {
+
+enum class RoomOrder { kNearestFirst, kFixed };
+const char* roomOrderName(RoomOrder order);
+
+struct MissionConfig {
+  RoomOrder fallback_order = RoomOrder::kNearestFirst;  // when no ROOM_PLAN came in time
+  double plan_wait = 1.0;       // s of sim time to wait for ROOM_PLAN
+  double time_budget = 1500.0;  // s of sim time, then the mission has failed
+  double search_target = 0.95;  // fraction of a room's free cells seen ⇒ searched
+  // A viewpoint that would add fewer unseen cells than this fraction of its room is
+  // not worth the drive.
+  double min_gain = 0.01;
+  double viewpoint_tolerance = 0.6;  // m: a viewpoint is reached this close
+  double blocked_time = 8.0;         // s without `progress_step` of progress ⇒ replan
+  double progress_step = 0.5;        // m along the path (or closer to the target)
+  int max_replans = 3;               // per target, then it is given up
+  double marble_match = 1.2;         // m: a collection this close is that marble
+  double marble_forget = 2.0;        // s missing from MARBLES ⇒ forgotten
+  double marble_approach = 3.0;      // m of path left: the goal becomes KIND_MARBLE
+  SensorFootprint sensors;
+  ViewpointConfig viewpoints;
+  PathFollower::Config follow{2.5, 1.5, 0.3, 1.0};
+};
+
+enum class GoalKind : std::int8_t { kNone = 0, kWaypoint = 1, kRoom = 2, kMarble = 3 };
+
+struct MissionGoal {
+  GoalKind kind = GoalKind::kNone;
+  Vec2 position = Vec2::Zero();
+  int target_id = -1;  // room label or marble id
+  double tolerance = 0.0;
+};
+
+struct MissionStatus {
+  std::string state = "waiting";  // waiting, searching, collecting, unreachable, done, failed
+  int current_room = 0;
+  std::vector<int> rooms_searched;  // in the order they were searched
+  std::vector<int> rooms_given_up;
+  int marbles_collected = 0;
+  double distance = 0.0;  // m driven (sum of pose displacements)
+  std::string end_reason;  // once ended: all_rooms_searched, all_collected, time_budget
+};
+
+struct MissionStep {
+  MissionGoal goal;
+  std::optional<std::vector<Vec2>> path;  // set when the path changed
+  MissionStatus status;
+  std::vector<std::string> log;  // events worth a log line
+  bool ended = false;
+};
+
+struct MarbleSighting {
+  int id = -1;
+  Vec2 position = Vec2::Zero();
+};
+
+class Mission {
+ public:
+  // `rooms` and `planner` must outlive the mission.
+  Mission(const RoomGraph& rooms, const PathPlanner& planner, MissionConfig config);
+
+  // ROOM_PLAN: the order to search; unknown labels are logged and skipped, rooms it does
+  // not name follow it nearest-first. Ignored once the search has begun.
+  void setRoomPlan(const std::vector<int>& order, const std::string& policy);
+  // MARBLES of this tick (the whole fused list).
+  void onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& marbles);
+  // MARBLE_EVENT: a marble was collected at `position`; `remaining` left in the world.
+  void onCollected(const Vec2& position, int remaining);
+
+  MissionStep step(std::int64_t utime, const Pose2D& pose);
+
+  const MissionStatus& status() const { return status_; }
+  bool ended() const { return phase_ == Phase::kDone || phase_ == Phase::kFailed; }
+  const SeenGrid& seen() const { return seen_; }
+
+ private:
+  enum class Phase { kWaiting, kSearching, kCollecting, kDone, kFailed };
+  enum class MarbleState { kPending, kCollected, kGivenUp };
+  struct Marble {
+    Vec2 position;
+    std::int64_t last_seen = 0;
+    MarbleState state = MarbleState::kPending;
+  };
+  struct Target {
+    GoalKind kind = GoalKind::kWaypoint;  // kWaypoint: a viewpoint; kMarble: a marble
+    Vec2 position;
+    int id = -1;         // marble id, or the viewpoint's candidate index
+    int replans = 0;
+    std::optional<PathFollower> follower;
+    double best_remaining = 0.0;  // m, the least path length left seen so far
+    std::int64_t progress_utime = 0;
+  };
+
+  void log(std::string line) { pending_log_.push_back(std::move(line)); }
+  void buildRoomQueue(const Vec2& robot);
+  void updateMarbles(std::int64_t utime);
+  std::optional<int> nearestPendingMarble(const Vec2& robot) const;
+  std::string targetName() const;
+  // The target is abandoned (a marble stays given up; a viewpoint counts as failed).
+  void giveUpTarget();
+  // Makes `target` current with a path to it; false (given up) when there is none.
+  bool startTarget(Target target, const Vec2& robot, std::int64_t utime);
+  bool plan(const Vec2& robot, std::int64_t utime, const std::string& what);
+  // Picks the next target (a marble, else a viewpoint of the current or a later room);
+  // false when nothing is left.
+  bool chooseTarget(const Vec2& robot, std::int64_t utime);
+  bool nextViewpoint(const Vec2& robot, std::int64_t utime);
+  int minGainCells() const;
+  void enterRoom(int label);
+  void finishRoom(const std::string& why);
+  // Follows the target, writing this tick's goal; false when it stopped being the target.
+  bool follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal);
+  void end(Phase phase, const std::string& reason);
+
+  const RoomGraph& rooms_;
+  const PathPlanner& planner_;
+  MissionConfig config_;
+  cv::Mat clearance_;  // of rooms_.grid(), for the viewpoint candidates
+  SeenGrid seen_;
+
+  Phase phase_ = Phase::kWaiting;
+  MissionStatus status_;
+  std::optional<std::int64_t> start_utime_;
+  std::optional<Vec2> last_position_;
+  std::optional<std::vector<int>> room_plan_;
+  std::string plan_policy_;
+  std::deque<int> room_queue_;
+  std::optional<RoomViews> views_;  // of the current room
+  std::vector<bool> views_used_;
+  int views_done_ = 0;    // viewpoints of the current room reached (or seen on the way)
+  int views_failed_ = 0;  // and given up
+  std::optional<Target> target_;
+  std::map<int, Marble> marbles_;
+  std::vector<Vec2> given_up_marbles_;  // positions: a re-detected marble there stays given up
+  int remaining_ = -1;                  // from MARBLE_EVENT; -1 before the first
+  std::optional<std::vector<Vec2>> new_path_;
+  bool unreachable_this_tick_ = false;
+  std::vector<std::string> pending_log_;
+};
+
+}  // namespace marblebot::planning

@@ -1,0 +1,292 @@
+// marblebot-planner: the mission as an LCM node. The map (and room labels) come from the
+// world file, as a map server would give them; marbles only from MARBLES and MARBLE_EVENT.
+// All decisions are in marblebot_mission (Mission); this file pairs the inputs of a tick,
+// converts messages, drops bad ones (counted), and publishes GOAL and MISSION every tick,
+// PATH on change.
+//
+// Lockstep (DESIGN.md): tick k is answered once POSE_TRUTH k is in and, with
+// --wait-marbles (perception running), MARBLES k as well.
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <marblebot/heartbeat_t.hpp>
+#include <marblebot/laser_scan_t.hpp>
+#include <marblebot/marble_event_t.hpp>
+#include <marblebot/marble_list_t.hpp>
+#include <marblebot/mission_status_t.hpp>
+#include <marblebot/nav_goal_t.hpp>
+#include <marblebot/path_t.hpp>
+#include <marblebot/pose2d_t.hpp>
+#include <marblebot/room_plan_t.hpp>
+#include <marblebot/sim_control_t.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/cli.h"
+#include "common/lcm_node.h"
+#include "common/log.h"
+#include "common/world.h"
+#include "planning/mission.h"
+#include "planning/path_planner.h"
+#include "planning/room_graph.h"
+
+namespace mb = marblebot;
+namespace pl = marblebot::planning;
+
+namespace {
+
+constexpr const char* kName = "marblebot-planner";
+
+struct Options {
+  std::string world;
+  std::string url;
+  std::string pose_channel = "POSE_TRUTH";
+  bool wait_marbles = false;
+  bool quit_sim = false;
+  bool segment = false;
+  std::string order = "nearest";
+  std::string planner = "astar";
+  pl::MissionConfig mission;
+};
+
+class PlannerNode {
+ public:
+  PlannerNode(const Options& options, const mb::World& world, const pl::RoomGraph& rooms,
+              const pl::PathPlanner& planner)
+      : options_(options),
+        world_(world),
+        mission_(rooms, planner, options.mission),
+        node_(kName, options.url) {
+    node_.subscribe<mb::pose2d_t>(options_.pose_channel,
+                                  [this](const mb::pose2d_t& m) { onPose(m); });
+    node_.subscribe<mb::marble_list_t>("MARBLES",
+                                       [this](const mb::marble_list_t& m) { onMarbles(m); });
+    node_.subscribe<mb::marble_event_t>("MARBLE_EVENT",
+                                        [this](const mb::marble_event_t& m) { onEvent(m); });
+    node_.subscribe<mb::room_plan_t>("ROOM_PLAN", [this](const mb::room_plan_t& m) { onPlan(m); });
+    node_.subscribe<mb::laser_scan_t>("SCAN", [this](const mb::laser_scan_t& m) { onScan(m); });
+    node_.subscribe<mb::heartbeat_t>("HEARTBEAT", [this](const mb::heartbeat_t& m) {
+      if (m.node == "marblebot-sim" && m.state == "stopping") sim_stopping_ = true;
+    });
+    mb::logInfo(world_.name, ": ", rooms.rooms().size(), " rooms (",
+                rooms.source() == pl::RoomSource::kLabelImage ? "label image" : "segmentation",
+                "), ", rooms.doorways().size(), " doorways; pose from ", options_.pose_channel,
+                options_.wait_marbles ? "; lockstep with perception (waits for MARBLES k)" : "");
+  }
+
+  int run() {
+    node_.publishHeartbeat();  // lockstep waits for this before tick 0
+    while (!sim_stopping_ && node_.spinOnce(100)) {
+    }
+    const pl::MissionStatus& s = mission_.status();
+    nlohmann::json summary = {{"world", world_.name},
+                              {"state", s.state},
+                              {"reason", s.end_reason},
+                              {"marbles_collected", s.marbles_collected},
+                              {"rooms_searched", s.rooms_searched},
+                              {"rooms_given_up", s.rooms_given_up},
+                              {"distance", s.distance},
+                              {"sim_time", last_utime_ * 1e-6},
+                              {"last_tick", last_tick_}};
+    std::cout << summary.dump() << std::endl;
+    mb::logInfo("stopping (mission ", s.state, "): ", node_.counters().messages_in,
+                " messages in, ", node_.counters().decode_errors, " decode errors, ",
+                node_.counters().dropped, " dropped");
+    return s.state == "done" ? mb::kExitOk : mb::kExitFailure;
+  }
+
+ private:
+  void drop(const std::string& channel, const std::string& why) {
+    node_.countDropped();
+    if (++drops_logged_ <= 20) mb::logWarn("dropped a message on ", channel, ": ", why);
+  }
+
+  void onScan(const mb::laser_scan_t& m) {
+    // The mission plans on the map; SCAN is only checked (the tangent bug will use it).
+    if (m.nranges != static_cast<int>(m.ranges.size())) drop("SCAN", "nranges: does not match");
+  }
+
+  void onPose(const mb::pose2d_t& m) {
+    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
+      return drop(options_.pose_channel, "pose is not finite");
+    }
+    poses_[m.tick] = m;
+    answerReady();
+  }
+
+  void onMarbles(const mb::marble_list_t& m) {
+    if (m.nmarbles != static_cast<int>(m.marbles.size())) {
+      return drop("MARBLES", "nmarbles: does not match the list");
+    }
+    std::vector<pl::MarbleSighting> list;
+    for (const mb::marble_t& x : m.marbles) {
+      if (!std::isfinite(x.x) || !std::isfinite(x.y)) {
+        drop("MARBLES", "marble " + std::to_string(x.id) + ": position is not finite");
+        continue;
+      }
+      list.push_back({x.id, mb::Vec2(x.x, x.y)});
+    }
+    if (!options_.wait_marbles) {
+      mission_.onMarbles(m.utime, list);
+      return;
+    }
+    marbles_[m.tick] = {m.utime, std::move(list)};
+    answerReady();
+  }
+
+  void onEvent(const mb::marble_event_t& m) {
+    if (!std::isfinite(m.x) || !std::isfinite(m.y)) {
+      return drop("MARBLE_EVENT", "position is not finite");
+    }
+    if (m.collected) mission_.onCollected(mb::Vec2(m.x, m.y), m.remaining);
+  }
+
+  void onPlan(const mb::room_plan_t& m) {
+    if (m.nrooms != static_cast<int>(m.rooms.size())) {
+      return drop("ROOM_PLAN", "nrooms: does not match the list");
+    }
+    mb::logInfo("ROOM_PLAN from policy '", m.policy, "', ", m.nrooms, " rooms");
+    mission_.setRoomPlan(m.rooms, m.policy);
+  }
+
+  // Answers every tick whose inputs are all in, oldest first; older leftovers go.
+  void answerReady() {
+    while (!poses_.empty()) {
+      const auto& [tick, pose] = *poses_.begin();
+      if (tick <= last_tick_) {
+        poses_.erase(poses_.begin());
+        continue;
+      }
+      if (options_.wait_marbles) {
+        // MARBLES of an older tick than this pose will not come any more.
+        while (!marbles_.empty() && marbles_.begin()->first < tick) marbles_.erase(marbles_.begin());
+        auto it = marbles_.find(tick);
+        if (it == marbles_.end()) {
+          // Keep waiting unless a newer pose shows that perception skipped this tick.
+          if (poses_.size() <= 5) return;
+          drop("MARBLES", "none for tick " + std::to_string(tick));
+          poses_.erase(poses_.begin());
+          continue;
+        }
+        mission_.onMarbles(it->second.first, it->second.second);
+        marbles_.erase(it);
+      }
+      const mb::pose2d_t m = pose;
+      poses_.erase(poses_.begin());
+      answer(m);
+    }
+  }
+
+  void answer(const mb::pose2d_t& m) {
+    const pl::MissionStep step = mission_.step(m.utime, mb::Pose2D{m.x, m.y, m.theta});
+    for (const std::string& line : step.log) mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
+    last_tick_ = m.tick;
+    last_utime_ = m.utime;
+    node_.setSimTime(m.utime);
+    node_.setLastTick(m.tick);
+    node_.setState(step.status.state);
+
+    if (step.path) {
+      mb::path_t path;
+      path.utime = m.utime;
+      path.planner = options_.planner;
+      for (const mb::Vec2& p : *step.path) {
+        mb::point2d_t q;
+        q.x = p.x();
+        q.y = p.y();
+        path.points.push_back(q);
+      }
+      path.npoints = static_cast<int>(path.points.size());
+      node_.publish("PATH", path);
+    }
+    mb::nav_goal_t goal{};
+    goal.utime = m.utime;
+    goal.tick = m.tick;
+    goal.kind = static_cast<std::int8_t>(step.goal.kind);
+    goal.x = step.goal.position.x();
+    goal.y = step.goal.position.y();
+    goal.target_id = step.goal.target_id;
+    goal.tolerance = step.goal.tolerance;
+    node_.publish("GOAL", goal);
+
+    mb::mission_status_t status;
+    status.utime = m.utime;
+    status.tick = m.tick;
+    status.state = step.status.state;
+    status.current_room = step.status.current_room;
+    status.rooms_searched = step.status.rooms_searched;
+    status.nsearched = static_cast<int>(status.rooms_searched.size());
+    status.marbles_collected = step.status.marbles_collected;
+    status.distance = step.status.distance;
+    node_.publish("MISSION", status);
+
+    if (step.ended && options_.quit_sim && !quit_sent_) {
+      mb::sim_control_t quit{};
+      quit.utime = m.utime;
+      quit.command = mb::sim_control_t::COMMAND_QUIT;
+      node_.publish("SIM_CONTROL", quit);
+      quit_sent_ = true;
+      mb::logInfo("mission ended: asked the simulator to quit");
+    }
+  }
+
+  const Options& options_;
+  const mb::World& world_;
+  pl::Mission mission_;
+  mb::LcmNode node_;
+  std::map<std::int64_t, mb::pose2d_t> poses_;
+  std::map<std::int64_t, std::pair<std::int64_t, std::vector<pl::MarbleSighting>>> marbles_;
+  std::int64_t last_tick_ = -1;
+  std::int64_t last_utime_ = 0;
+  bool sim_stopping_ = false;
+  bool quit_sent_ = false;
+  int drops_logged_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "marblebot-planner: the mission. Searches every room (viewpoints that cover its free\n"
+      "floor), collects every marble perception reports, finishes fast. Map and room labels\n"
+      "from the world file; marbles only from MARBLES and MARBLE_EVENT. Subscribes the pose\n"
+      "(POSE_TRUTH), MARBLES, MARBLE_EVENT, SCAN, ROOM_PLAN; publishes GOAL and MISSION\n"
+      "every tick, PATH on change. Exit 0 when the mission is done, 1 otherwise."};
+  Options o;
+  mb::addLcmUrlOption(app, o.url);
+  app.add_option("--world", o.world, "world YAML or floor-plan PNG (its map and rooms only)")
+      ->required();
+  app.add_option("--pose-channel", o.pose_channel, "pose source channel")->capture_default_str();
+  app.add_flag("--wait-marbles", o.wait_marbles,
+               "lockstep with perception: answer tick k only once MARBLES k is in");
+  app.add_flag("--quit-sim", o.quit_sim, "ask the simulator to quit when the mission ends");
+  app.add_flag("--segment", o.segment, "segment the map into rooms even when it has labels");
+  app.add_option("--order", o.order, "room order without a ROOM_PLAN: nearest or fixed")
+      ->check(CLI::IsMember({"nearest", "fixed"}))
+      ->capture_default_str();
+  app.add_option("--planner", o.planner, "path planner: astar or roadmap")
+      ->check(CLI::IsMember({"astar", "roadmap"}))
+      ->capture_default_str();
+  app.add_option("--plan-wait", o.mission.plan_wait, "s of sim time to wait for ROOM_PLAN")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--time-budget", o.mission.time_budget, "s of sim time for the mission")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--search-target", o.mission.search_target,
+                 "fraction of a room's free cells to see before it counts as searched")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  return mb::runMain(kName, app, argc, argv, [&] {
+    o.url = mb::resolveLcmUrl(o.url);
+    o.mission.fallback_order = o.order == "fixed" ? pl::RoomOrder::kFixed : pl::RoomOrder::kNearestFirst;
+    const mb::World world = mb::loadWorld(o.world);
+    pl::RoomGraphOptions room_options;
+    room_options.segment = o.segment;
+    const pl::RoomGraph rooms = pl::buildRoomGraph(world, room_options);
+    pl::PlannerConfig planner_config;
+    planner_config.kind = o.planner == "roadmap" ? pl::PlannerKind::kRoadmap : pl::PlannerKind::kAStar;
+    const auto planner = pl::makePathPlanner(world.grid, planner_config);
+    PlannerNode node(o, world, rooms, *planner);
+    return node.run();
+  });
+}

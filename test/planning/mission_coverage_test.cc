@@ -1,0 +1,76 @@
+// Coverage by ray casting and the viewpoints chosen to see a room's free floor.
+#include <gtest/gtest.h>
+
+#include "common/clearance.h"
+#include "common/world.h"
+#include "planning/coverage.h"
+#include "planning/room_graph.h"
+#include "planning/viewpoints.h"
+
+namespace marblebot::planning {
+namespace {
+
+// 10 × 6 m of floor at 0.1 m, no walls inside; `inner` adds a wall segment at x = 5.
+GridMap open(bool inner) {
+  const int cols = 100, rows = 60;
+  std::vector<Cell> cells(cols * rows, Cell::kFree);
+  if (inner) {
+    for (int r = 10; r < 60; ++r) cells[static_cast<std::size_t>(r * cols + 50)] = Cell::kOccupied;
+  }
+  return GridMap(cols, rows, 0.1, Vec2(0, 0), cells);
+}
+
+std::vector<int> allFree(const GridMap& g) {
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(g.cells().size()); ++i) {
+    if (g.cells()[static_cast<std::size_t>(i)] == Cell::kFree) out.push_back(i);
+  }
+  return out;
+}
+
+TEST(Coverage, AnAllRoundLookSeesAnOpenRoomWithinRange) {
+  const GridMap g = open(false);
+  SeenGrid seen(g);
+  seen.lookAround(Vec2(5.0, 3.0), 8.0, 0.01);
+  EXPECT_DOUBLE_EQ(seen.coverage(allFree(g)), 1.0);
+}
+
+TEST(Coverage, AWallHidesWhatIsBehindIt) {
+  const GridMap g = open(true);
+  SeenGrid seen(g);
+  seen.lookAround(Vec2(2.0, 3.0), 8.0, 0.01);
+  EXPECT_TRUE(seen.seen(g.worldToPixel(Vec2(4.0, 3.0)).row * 100 + 40));
+  const Pixel behind = g.worldToPixel(Vec2(7.0, 3.0));
+  EXPECT_FALSE(seen.seen(behind.row * 100 + behind.col)) << "behind the wall at x = 5";
+}
+
+TEST(Coverage, TheLidarSectorLeavesItsBlindSpotBehind) {
+  const GridMap g = open(false);
+  SeenGrid seen(g);
+  seen.look(Pose2D{5.0, 3.0, 0.0}, SensorFootprint{});  // facing east
+  const Pixel ahead = g.worldToPixel(Vec2(8.0, 3.0));
+  const Pixel behind = g.worldToPixel(Vec2(2.0, 3.0));  // straight behind: in the 100° gap
+  EXPECT_TRUE(seen.seen(ahead.row * 100 + ahead.col));
+  EXPECT_FALSE(seen.seen(behind.row * 100 + behind.col));
+}
+
+TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
+  for (const char* name : {"smallworld", "fiveroom", "bigworld"}) {
+    const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR "/worlds/") + name + ".yaml");
+    const RoomGraph rooms = buildRoomGraph(world);
+    const cv::Mat clearance = clearanceMetres(rooms.grid());
+    for (const RoomInfo& r : rooms.rooms()) {
+      const RoomViews views = roomViews(rooms.grid(), clearance, r.label, rooms.roomCells(r.label),
+                                        r.interior, ViewpointConfig{});
+      SeenGrid none(rooms.grid());
+      const std::vector<int> chosen = greedyCover(views, none, 0.95);
+      SeenGrid seen(rooms.grid());
+      for (int c : chosen) seen.lookAround(views.candidates[static_cast<std::size_t>(c)].position, 7.0, 0.01);
+      EXPECT_GE(seen.coverage(views.cells), 0.95) << name << " room " << r.label;
+      EXPECT_LE(chosen.size(), views.candidates.size());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace marblebot::planning

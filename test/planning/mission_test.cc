@@ -1,0 +1,233 @@
+// The mission state machine on the real room graph and path planner, with a kinematic
+// robot standing in for control and the simulator: each tick it moves 0.1 m straight
+// towards the GOAL (what control does on a collision-free path's lookahead point). Marble
+// sightings and collections are injected as perception and the simulator would send them.
+#include "planning/mission.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "common/world.h"
+#include "planning/path_planner.h"
+#include "planning/room_graph.h"
+
+namespace marblebot::planning {
+namespace {
+
+constexpr std::int64_t kTick = 100'000;  // µs
+
+bool anyLine(const std::vector<std::string>& log, const std::string& words) {
+  return std::any_of(log.begin(), log.end(),
+                     [&](const std::string& l) { return l.find(words) != std::string::npos; });
+}
+
+// A map in metres: a rectangle of free floor with walls round it, plus extra wall boxes.
+struct Box {
+  double x0, y0, x1, y1;
+};
+GridMap boxMap(double w, double h, const std::vector<Box>& walls) {
+  const double s = 0.1;
+  const int cols = static_cast<int>(w / s), rows = static_cast<int>(h / s);
+  std::vector<Cell> cells(static_cast<std::size_t>(cols * rows), Cell::kFree);
+  GridMap grid(cols, rows, s, Vec2(0, 0), cells);
+  std::vector<Cell> out = cells;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const Vec2 p = grid.pixelCentre({c, r});
+      bool wall = r < 2 || c < 2 || r >= rows - 2 || c >= cols - 2;
+      for (const Box& b : walls) wall |= p.x() >= b.x0 && p.x() <= b.x1 && p.y() >= b.y0 && p.y() <= b.y1;
+      if (wall) out[static_cast<std::size_t>(r * cols + c)] = Cell::kOccupied;
+    }
+  }
+  return GridMap(cols, rows, s, Vec2(0, 0), out);
+}
+
+// Labels: room 1 west of x_split, room 2 east of it (free cells only).
+cv::Mat splitLabels(const GridMap& grid, double x_split) {
+  cv::Mat labels(grid.height(), grid.width(), CV_32S, cv::Scalar(0));
+  for (int r = 0; r < grid.height(); ++r) {
+    for (int c = 0; c < grid.width(); ++c) {
+      if (grid.at(Pixel{c, r}) != Cell::kFree) continue;
+      labels.at<int>(r, c) = grid.pixelCentre({c, r}).x() < x_split ? 1 : 2;
+    }
+  }
+  return labels;
+}
+
+struct Run {
+  std::vector<std::string> log;
+  std::vector<MissionStep> steps;
+  Pose2D pose;
+  int ticks = 0;
+};
+
+// Steps the mission until it ends (or max_ticks), moving the kinematic robot; `each`
+// runs before every step (inject sightings, collections).
+template <class Each>
+Run drive(Mission& mission, Pose2D pose, int max_ticks, Each&& each, bool frozen = false) {
+  Run run;
+  for (int k = 0; k < max_ticks && !mission.ended(); ++k) {
+    const std::int64_t utime = k * kTick;
+    each(utime, pose);
+    MissionStep s = mission.step(utime, pose);
+    run.log.insert(run.log.end(), s.log.begin(), s.log.end());
+    if (!frozen && s.goal.kind != GoalKind::kNone) {
+      const Vec2 d = s.goal.position - Vec2(pose.x, pose.y);
+      const double n = d.norm();
+      if (n > 1e-9) {
+        const double move = std::min(0.1, n);
+        pose.x += move * d.x() / n;
+        pose.y += move * d.y() / n;
+        pose.theta = std::atan2(d.y(), d.x());
+      }
+    }
+    run.steps.push_back(std::move(s));
+    run.ticks = k + 1;
+  }
+  run.pose = pose;
+  return run;
+}
+Run drive(Mission& mission, Pose2D pose, int max_ticks) {
+  return drive(mission, pose, max_ticks, [](std::int64_t, const Pose2D&) {});
+}
+
+struct SmallWorld : ::testing::Test {
+  SmallWorld()
+      : world(loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/smallworld.yaml")),
+        rooms(buildRoomGraph(world)),
+        planner(makePathPlanner(world.grid, PlannerConfig{})) {}
+  World world;
+  RoomGraph rooms;
+  std::unique_ptr<PathPlanner> planner;
+};
+
+TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Run run = drive(mission, world.robot_start, 20000);
+  ASSERT_TRUE(mission.ended());
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().end_reason, "all_rooms_searched");
+  auto searched = mission.status().rooms_searched;
+  std::sort(searched.begin(), searched.end());
+  EXPECT_EQ(searched, (std::vector<int>{1, 2}));
+  // What the sensors really saw along the driven path covers each room.
+  for (const RoomInfo& r : rooms.rooms()) {
+    std::vector<int> cells;
+    for (const Pixel& p : rooms.roomCells(r.label)) cells.push_back(p.row * rooms.grid().width() + p.col);
+    EXPECT_GE(mission.seen().coverage(cells), MissionConfig{}.search_target) << "room " << r.label;
+  }
+  EXPECT_TRUE(anyLine(run.log, "room order (nearest, no ROOM_PLAN): 1 2")) << run.log.front();
+  EXPECT_TRUE(run.steps.back().goal.kind == GoalKind::kNone) << "stops at the end";
+}
+
+TEST_F(SmallWorld, WaitsForTheRoomPlanThenFollowsIt) {
+  MissionConfig config;
+  config.plan_wait = 5.0;
+  Mission mission(rooms, *planner, config);
+  EXPECT_EQ(mission.step(0, world.robot_start).status.state, "waiting");
+  mission.setRoomPlan({2, 9, 1}, "test");
+  const MissionStep s = mission.step(kTick, world.robot_start);
+  EXPECT_TRUE(anyLine(s.log, "ROOM_PLAN names room 9, which the map does not have: skipped"));
+  EXPECT_TRUE(anyLine(s.log, "room order (ROOM_PLAN test): 2 1"));
+  EXPECT_EQ(s.status.current_room, 2);
+}
+
+TEST_F(SmallWorld, DivertsToASeenMarbleCollectsItAndResumes) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 marble(-2.0, -3.0);  // in the west room, clear of the walls
+  bool collected = false;
+  int marble_goals = 0;
+  const Run run = drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D& p) {
+    if (collected) return;
+    if ((Vec2(p.x, p.y) - marble).norm() < 0.8) {  // touched
+      collected = true;
+      mission.onCollected(marble, 1);
+      return;
+    }
+    if (utime >= 10 * kTick) mission.onMarbles(utime, {{7, marble}});
+  });
+  for (const MissionStep& s : run.steps) {
+    if (s.goal.kind == GoalKind::kMarble) {
+      ++marble_goals;
+      EXPECT_EQ(s.goal.target_id, 7);
+      EXPECT_EQ(s.status.state, "collecting");
+    }
+  }
+  EXPECT_TRUE(collected);
+  EXPECT_GT(marble_goals, 0) << "the last stretch is a KIND_MARBLE goal";
+  EXPECT_EQ(mission.status().marbles_collected, 1);
+  EXPECT_TRUE(anyLine(run.log, "marble collected at (-2.00, -3.00) (marble 7), 1 remaining"));
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().rooms_searched.size(), 2u) << "the search went on after the marble";
+}
+
+TEST_F(SmallWorld, EndsWhenTheSimulatorReportsNoneRemaining) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  mission.step(0, world.robot_start);
+  mission.onCollected(Vec2(0, 0), 0);
+  const MissionStep s = mission.step(kTick, world.robot_start);
+  EXPECT_TRUE(s.ended);
+  EXPECT_EQ(s.status.state, "done");
+  EXPECT_EQ(s.status.end_reason, "all_collected");
+  EXPECT_EQ(s.goal.kind, GoalKind::kNone);
+}
+
+TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  // A false detection inside the outer wall (smallworld spans x -7..7).
+  const Vec2 in_wall(-6.95, 0.0);
+  ASSERT_FALSE(world.isFree(in_wall));
+  bool said_unreachable = false;
+  const Run run = drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D&) {
+    if (utime == 5 * kTick) mission.onMarbles(utime, {{3, in_wall}});
+  });
+  for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
+  EXPECT_TRUE(said_unreachable) << "MISSION says so";
+  EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00): ")) << "a log line names it";
+  EXPECT_TRUE(anyLine(run.log, "given up"));
+  EXPECT_EQ(mission.status().state, "done") << "and the mission moves on";
+  EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
+}
+
+TEST_F(SmallWorld, TheTimeBudgetEndsTheMissionAsFailed) {
+  MissionConfig config;
+  config.time_budget = 5.0;
+  Mission mission(rooms, *planner, config);
+  drive(mission, world.robot_start, 1000);
+  EXPECT_EQ(mission.status().state, "failed");
+  EXPECT_EQ(mission.status().end_reason, "time_budget");
+}
+
+TEST_F(SmallWorld, ARobotThatNeverMovesEndsTheMissionInsteadOfLooping) {
+  MissionConfig config;
+  config.blocked_time = 1.0;
+  config.max_replans = 1;
+  Mission mission(rooms, *planner, config);
+  const Run run = drive(mission, world.robot_start, 100000, [](std::int64_t, const Pose2D&) {}, true);
+  ASSERT_TRUE(mission.ended()) << "after " << run.ticks << " ticks";
+  EXPECT_EQ(mission.status().end_reason, "all_rooms_searched");
+  EXPECT_TRUE(anyLine(run.log, "no progress for 1.0 s: replanning"));
+  EXPECT_TRUE(anyLine(run.log, "after 1 replans: given up"));
+}
+
+TEST(MissionRooms, ASealedRoomIsGivenUpAndTheRestIsSearched) {
+  // 20 × 10 m; a wall at x = 10 with no doorway: room 2 cannot be reached from room 1.
+  const GridMap grid = boxMap(20.0, 10.0, {{9.8, 0.0, 10.2, 10.0}});
+  const RoomGraph rooms = buildRoomGraph(grid, splitLabels(grid, 10.0), RoomSource::kLabelImage);
+  const auto planner = makePathPlanner(grid, PlannerConfig{});
+  MissionConfig config;
+  config.fallback_order = RoomOrder::kFixed;
+  Mission mission(rooms, *planner, config);
+  const Run run = drive(mission, Pose2D{3.0, 5.0, 0.0}, 20000);
+  ASSERT_TRUE(mission.ended());
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().rooms_searched, (std::vector<int>{1}));
+  EXPECT_EQ(mission.status().rooms_given_up, (std::vector<int>{2}));
+  EXPECT_TRUE(anyLine(run.log, "room 2 given up: no viewpoint reachable"));
+  EXPECT_TRUE(anyLine(run.log, "of room 2 at (")) << "each unreachable viewpoint is named";
+}
+
+}  // namespace
+}  // namespace marblebot::planning
