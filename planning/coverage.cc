@@ -11,8 +11,8 @@ void SeenGrid::look(const Pose2D& pose, const SensorFootprint& sensors) {
   const Vec2 at(pose.x, pose.y);
   castVisible(*grid_, at, pose.theta, sensors.lidar_fov, sensors.lidar_range, sensors.ray_step,
               mark);
-  castVisible(*grid_, at, pose.theta, sensors.camera_fov, sensors.camera_range,
-              sensors.ray_step, mark);
+  castVisible(*grid_, at, pose.theta, sensors.camera_fov, sensors.camera_range, sensors.ray_step,
+              mark);
 }
 
 void SeenGrid::lookAround(const Vec2& position, double range, double ray_step) {

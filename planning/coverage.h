@@ -19,19 +19,19 @@ struct SensorFootprint {
   // The lidar reaches 10 m; perception needs 4 beams on a marble (DESIGN: 200 beams over
   // 260°), which a 1 m marble gives out to about 14 m, so the range that counts is the
   // lidar's. A margin keeps the far fringe, where a marble is one noisy arc, out.
-  double lidar_range = 8.0;   // m
-  double lidar_fov = 4.5379;  // rad (260°), centred on the heading
-  double camera_range = 8.0;  // m
-  double camera_fov = 1.0472; // rad (60°)
-  double ray_step = 0.01;     // rad between cast rays (at 8 m: 8 cm, under a cell)
+  double lidar_range = 8.0;    // m
+  double lidar_fov = 4.5379;   // rad (260°), centred on the heading
+  double camera_range = 8.0;   // m
+  double camera_fov = 1.0472;  // rad (60°)
+  double ray_step = 0.01;      // rad between cast rays (at 8 m: 8 cm, under a cell)
 };
 
 // Calls mark(index) for every cell (row-major index into grid.cells()) a ray from `from`
 // enters within `range` (sampled every half cell), over `fov` radians about `heading` (≥ 2π: all
 // round). The ray stops at the first cell that is not free; the start cell counts.
 template <class Mark>
-void castVisible(const GridMap& grid, const Vec2& from, double heading, double fov,
-                 double range, double ray_step, Mark&& mark);
+void castVisible(const GridMap& grid, const Vec2& from, double heading, double fov, double range,
+                 double ray_step, Mark&& mark);
 
 class SeenGrid {
  public:
@@ -57,8 +57,8 @@ class SeenGrid {
 // ---- template definition ----
 
 template <class Mark>
-void castVisible(const GridMap& grid, const Vec2& from, double heading, double fov,
-                 double range, double ray_step, Mark&& mark) {
+void castVisible(const GridMap& grid, const Vec2& from, double heading, double fov, double range,
+                 double ray_step, Mark&& mark) {
   const Pixel origin = grid.worldToPixel(from);
   if (!grid.contains(origin) || grid.at(origin) != Cell::kFree) return;
   const double s = grid.resolution();

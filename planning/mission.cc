@@ -81,6 +81,8 @@ void Mission::onCollected(const Vec2& position, int remaining) {
   log("marble collected at " + at(position) +
       (best >= 0 ? " (marble " + std::to_string(best) + ")" : " (not one it had seen)") + ", " +
       std::to_string(remaining) + " remaining");
+  // At once: the simulator ends the run with the last marble, there may be no next tick.
+  if (remaining == 0 && !ended()) end(Phase::kDone, "all_collected");
 }
 
 void Mission::updateMarbles(std::int64_t utime) {
@@ -111,11 +113,14 @@ std::optional<int> Mission::nearestPendingMarble(const Vec2& robot) const {
 void Mission::buildRoomQueue(const Vec2& robot) {
   room_queue_.clear();
   std::vector<int> order;
-  auto queued = [&](int label) { return std::find(order.begin(), order.end(), label) != order.end(); };
+  auto queued = [&](int label) {
+    return std::find(order.begin(), order.end(), label) != order.end();
+  };
   if (room_plan_) {
     for (int label : *room_plan_) {
       if (!rooms_.room(label)) {
-        log("ROOM_PLAN names room " + std::to_string(label) + ", which the map does not have: skipped");
+        log("ROOM_PLAN names room " + std::to_string(label) +
+            ", which the map does not have: skipped");
       } else if (!queued(label)) {
         order.push_back(label);
       }
@@ -285,7 +290,8 @@ bool Mission::chooseTarget(const Vec2& robot, std::int64_t utime) {
 }
 
 int Mission::minGainCells() const {
-  return std::max(1, static_cast<int>(config_.min_gain * static_cast<double>(views_->cells.size())));
+  return std::max(1,
+                  static_cast<int>(config_.min_gain * static_cast<double>(views_->cells.size())));
 }
 
 bool Mission::follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal) {
@@ -351,16 +357,43 @@ bool Mission::follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal) {
   return true;
 }
 
+void Mission::updateState() {
+  switch (phase_) {
+    case Phase::kWaiting:
+      status_.state = "waiting";
+      break;
+    case Phase::kSearching:
+      status_.state = "searching";
+      break;
+    case Phase::kCollecting:
+      status_.state = "collecting";
+      break;
+    case Phase::kDone:
+      status_.state = "done";
+      break;
+    case Phase::kFailed:
+      status_.state = "failed";
+      break;
+  }
+  if (unreachable_this_tick_ && !ended()) status_.state = "unreachable";
+}
+
 void Mission::end(Phase phase, const std::string& reason) {
   phase_ = phase;
   status_.end_reason = reason;
   target_.reset();
-  std::string searched;
+  updateState();
   log(std::string("mission ") + (phase == Phase::kDone ? "done" : "failed") + " (" + reason +
       "): " + std::to_string(status_.marbles_collected) + " marbles collected, " +
       std::to_string(status_.rooms_searched.size()) + " rooms searched, " +
       std::to_string(status_.rooms_given_up.size()) + " given up, " + fmt(status_.distance) +
       " m driven");
+}
+
+std::vector<std::string> Mission::takeLog() {
+  std::vector<std::string> out = std::move(pending_log_);
+  pending_log_.clear();
+  return out;
 }
 
 MissionStep Mission::step(std::int64_t utime, const Pose2D& pose) {
@@ -400,24 +433,7 @@ MissionStep Mission::step(std::int64_t utime, const Pose2D& pose) {
     }
   }
 
-  switch (phase_) {
-    case Phase::kWaiting:
-      status_.state = "waiting";
-      break;
-    case Phase::kSearching:
-      status_.state = "searching";
-      break;
-    case Phase::kCollecting:
-      status_.state = "collecting";
-      break;
-    case Phase::kDone:
-      status_.state = "done";
-      break;
-    case Phase::kFailed:
-      status_.state = "failed";
-      break;
-  }
-  if (unreachable_this_tick_ && !ended()) status_.state = "unreachable";
+  updateState();
   out.status = status_;
   out.path = std::move(new_path_);
   out.log = std::move(pending_log_);

@@ -43,7 +43,7 @@ const char* roomOrderName(RoomOrder order);
 
 struct MissionConfig {
   RoomOrder fallback_order = RoomOrder::kNearestFirst;  // when no ROOM_PLAN came in time
-  double plan_wait = 1.0;       // s of sim time to wait for ROOM_PLAN
+  double plan_wait = 1.0;                               // s of sim time to wait for ROOM_PLAN
   double time_budget = 1500.0;  // s of sim time, then the mission has failed
   double search_target = 0.95;  // fraction of a room's free cells seen ⇒ searched
   // A viewpoint that would add fewer unseen cells than this fraction of its room is
@@ -76,7 +76,7 @@ struct MissionStatus {
   std::vector<int> rooms_searched;  // in the order they were searched
   std::vector<int> rooms_given_up;
   int marbles_collected = 0;
-  double distance = 0.0;  // m driven (sum of pose displacements)
+  double distance = 0.0;   // m driven (sum of pose displacements)
   std::string end_reason;  // once ended: all_rooms_searched, all_collected, time_budget
 };
 
@@ -107,6 +107,8 @@ class Mission {
   void onCollected(const Vec2& position, int remaining);
 
   MissionStep step(std::int64_t utime, const Pose2D& pose);
+  // Log lines of the calls since the last step (step returns them too).
+  std::vector<std::string> takeLog();
 
   const MissionStatus& status() const { return status_; }
   bool ended() const { return phase_ == Phase::kDone || phase_ == Phase::kFailed; }
@@ -123,7 +125,7 @@ class Mission {
   struct Target {
     GoalKind kind = GoalKind::kWaypoint;  // kWaypoint: a viewpoint; kMarble: a marble
     Vec2 position;
-    int id = -1;         // marble id, or the viewpoint's candidate index
+    int id = -1;  // marble id, or the viewpoint's candidate index
     int replans = 0;
     std::optional<PathFollower> follower;
     double best_remaining = 0.0;  // m, the least path length left seen so far
@@ -150,6 +152,7 @@ class Mission {
   // Follows the target, writing this tick's goal; false when it stopped being the target.
   bool follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal);
   void end(Phase phase, const std::string& reason);
+  void updateState();  // status_.state from the phase
 
   const RoomGraph& rooms_;
   const PathPlanner& planner_;

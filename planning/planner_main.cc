@@ -137,7 +137,12 @@ class PlannerNode {
     if (!std::isfinite(m.x) || !std::isfinite(m.y)) {
       return drop("MARBLE_EVENT", "position is not finite");
     }
-    if (m.collected) mission_.onCollected(mb::Vec2(m.x, m.y), m.remaining);
+    if (!m.collected) return;
+    mission_.onCollected(mb::Vec2(m.x, m.y), m.remaining);
+    // Now: the last collection ends the mission, and the run, before any further tick.
+    for (const std::string& line : mission_.takeLog()) {
+      mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
+    }
   }
 
   void onPlan(const mb::room_plan_t& m) {
@@ -158,7 +163,8 @@ class PlannerNode {
       }
       if (options_.wait_marbles) {
         // MARBLES of an older tick than this pose will not come any more.
-        while (!marbles_.empty() && marbles_.begin()->first < tick) marbles_.erase(marbles_.begin());
+        while (!marbles_.empty() && marbles_.begin()->first < tick)
+          marbles_.erase(marbles_.begin());
         auto it = marbles_.find(tick);
         if (it == marbles_.end()) {
           // Keep waiting unless a newer pose shows that perception skipped this tick.
@@ -278,13 +284,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   return mb::runMain(kName, app, argc, argv, [&] {
     o.url = mb::resolveLcmUrl(o.url);
-    o.mission.fallback_order = o.order == "fixed" ? pl::RoomOrder::kFixed : pl::RoomOrder::kNearestFirst;
+    o.mission.fallback_order =
+        o.order == "fixed" ? pl::RoomOrder::kFixed : pl::RoomOrder::kNearestFirst;
     const mb::World world = mb::loadWorld(o.world);
     pl::RoomGraphOptions room_options;
     room_options.segment = o.segment;
     const pl::RoomGraph rooms = pl::buildRoomGraph(world, room_options);
     pl::PlannerConfig planner_config;
-    planner_config.kind = o.planner == "roadmap" ? pl::PlannerKind::kRoadmap : pl::PlannerKind::kAStar;
+    planner_config.kind =
+        o.planner == "roadmap" ? pl::PlannerKind::kRoadmap : pl::PlannerKind::kAStar;
     const auto planner = pl::makePathPlanner(world.grid, planner_config);
     PlannerNode node(o, world, rooms, *planner);
     return node.run();

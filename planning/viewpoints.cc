@@ -78,7 +78,8 @@ std::vector<int> greedyCover(const RoomViews& views, const SeenGrid& seen, doubl
     used[static_cast<std::size_t>(best)] = true;
     chosen.push_back(best);
     for (int i : views.candidates[static_cast<std::size_t>(best)].sees) {
-      if (!covered[static_cast<std::size_t>(i)]) covered[static_cast<std::size_t>(i)] = 1, ++n_covered;
+      if (!covered[static_cast<std::size_t>(i)])
+        covered[static_cast<std::size_t>(i)] = 1, ++n_covered;
     }
   }
   return chosen;

@@ -65,7 +65,8 @@ TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
       SeenGrid none(rooms.grid());
       const std::vector<int> chosen = greedyCover(views, none, 0.95);
       SeenGrid seen(rooms.grid());
-      for (int c : chosen) seen.lookAround(views.candidates[static_cast<std::size_t>(c)].position, 7.0, 0.01);
+      for (int c : chosen)
+        seen.lookAround(views.candidates[static_cast<std::size_t>(c)].position, 7.0, 0.01);
       EXPECT_GE(seen.coverage(views.cells), 0.95) << name << " room " << r.label;
       EXPECT_LE(chosen.size(), views.candidates.size());
     }

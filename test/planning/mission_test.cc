@@ -37,7 +37,8 @@ GridMap boxMap(double w, double h, const std::vector<Box>& walls) {
     for (int c = 0; c < cols; ++c) {
       const Vec2 p = grid.pixelCentre({c, r});
       bool wall = r < 2 || c < 2 || r >= rows - 2 || c >= cols - 2;
-      for (const Box& b : walls) wall |= p.x() >= b.x0 && p.x() <= b.x1 && p.y() >= b.y0 && p.y() <= b.y1;
+      for (const Box& b : walls)
+        wall |= p.x() >= b.x0 && p.x() <= b.x1 && p.y() >= b.y0 && p.y() <= b.y1;
       if (wall) out[static_cast<std::size_t>(r * cols + c)] = Cell::kOccupied;
     }
   }
@@ -56,7 +57,7 @@ cv::Mat splitLabels(const GridMap& grid, double x_split) {
   return labels;
 }
 
-struct Run {
+struct Trace {
   std::vector<std::string> log;
   std::vector<MissionStep> steps;
   Pose2D pose;
@@ -66,8 +67,8 @@ struct Run {
 // Steps the mission until it ends (or max_ticks), moving the kinematic robot; `each`
 // runs before every step (inject sightings, collections).
 template <class Each>
-Run drive(Mission& mission, Pose2D pose, int max_ticks, Each&& each, bool frozen = false) {
-  Run run;
+Trace drive(Mission& mission, Pose2D pose, int max_ticks, Each&& each, bool frozen = false) {
+  Trace run;
   for (int k = 0; k < max_ticks && !mission.ended(); ++k) {
     const std::int64_t utime = k * kTick;
     each(utime, pose);
@@ -89,7 +90,7 @@ Run drive(Mission& mission, Pose2D pose, int max_ticks, Each&& each, bool frozen
   run.pose = pose;
   return run;
 }
-Run drive(Mission& mission, Pose2D pose, int max_ticks) {
+Trace drive(Mission& mission, Pose2D pose, int max_ticks) {
   return drive(mission, pose, max_ticks, [](std::int64_t, const Pose2D&) {});
 }
 
@@ -105,7 +106,7 @@ struct SmallWorld : ::testing::Test {
 
 TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
   Mission mission(rooms, *planner, MissionConfig{});
-  const Run run = drive(mission, world.robot_start, 20000);
+  const Trace run = drive(mission, world.robot_start, 20000);
   ASSERT_TRUE(mission.ended());
   EXPECT_EQ(mission.status().state, "done");
   EXPECT_EQ(mission.status().end_reason, "all_rooms_searched");
@@ -115,7 +116,8 @@ TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
   // What the sensors really saw along the driven path covers each room.
   for (const RoomInfo& r : rooms.rooms()) {
     std::vector<int> cells;
-    for (const Pixel& p : rooms.roomCells(r.label)) cells.push_back(p.row * rooms.grid().width() + p.col);
+    for (const Pixel& p : rooms.roomCells(r.label))
+      cells.push_back(p.row * rooms.grid().width() + p.col);
     EXPECT_GE(mission.seen().coverage(cells), MissionConfig{}.search_target) << "room " << r.label;
   }
   EXPECT_TRUE(anyLine(run.log, "room order (nearest, no ROOM_PLAN): 1 2")) << run.log.front();
@@ -139,15 +141,16 @@ TEST_F(SmallWorld, DivertsToASeenMarbleCollectsItAndResumes) {
   const Vec2 marble(-2.0, -3.0);  // in the west room, clear of the walls
   bool collected = false;
   int marble_goals = 0;
-  const Run run = drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D& p) {
-    if (collected) return;
-    if ((Vec2(p.x, p.y) - marble).norm() < 0.8) {  // touched
-      collected = true;
-      mission.onCollected(marble, 1);
-      return;
-    }
-    if (utime >= 10 * kTick) mission.onMarbles(utime, {{7, marble}});
-  });
+  const Trace run =
+      drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D& p) {
+        if (collected) return;
+        if ((Vec2(p.x, p.y) - marble).norm() < 0.8) {  // touched
+          collected = true;
+          mission.onCollected(marble, 1);
+          return;
+        }
+        if (utime >= 10 * kTick) mission.onMarbles(utime, {{7, marble}});
+      });
   for (const MissionStep& s : run.steps) {
     if (s.goal.kind == GoalKind::kMarble) {
       ++marble_goals;
@@ -180,9 +183,10 @@ TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
   const Vec2 in_wall(-6.95, 0.0);
   ASSERT_FALSE(world.isFree(in_wall));
   bool said_unreachable = false;
-  const Run run = drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D&) {
-    if (utime == 5 * kTick) mission.onMarbles(utime, {{3, in_wall}});
-  });
+  const Trace run =
+      drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D&) {
+        if (utime == 5 * kTick) mission.onMarbles(utime, {{3, in_wall}});
+      });
   for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
   EXPECT_TRUE(said_unreachable) << "MISSION says so";
   EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00): ")) << "a log line names it";
@@ -205,7 +209,8 @@ TEST_F(SmallWorld, ARobotThatNeverMovesEndsTheMissionInsteadOfLooping) {
   config.blocked_time = 1.0;
   config.max_replans = 1;
   Mission mission(rooms, *planner, config);
-  const Run run = drive(mission, world.robot_start, 100000, [](std::int64_t, const Pose2D&) {}, true);
+  const Trace run = drive(
+      mission, world.robot_start, 100000, [](std::int64_t, const Pose2D&) {}, true);
   ASSERT_TRUE(mission.ended()) << "after " << run.ticks << " ticks";
   EXPECT_EQ(mission.status().end_reason, "all_rooms_searched");
   EXPECT_TRUE(anyLine(run.log, "no progress for 1.0 s: replanning"));
@@ -220,7 +225,7 @@ TEST(MissionRooms, ASealedRoomIsGivenUpAndTheRestIsSearched) {
   MissionConfig config;
   config.fallback_order = RoomOrder::kFixed;
   Mission mission(rooms, *planner, config);
-  const Run run = drive(mission, Pose2D{3.0, 5.0, 0.0}, 20000);
+  const Trace run = drive(mission, Pose2D{3.0, 5.0, 0.0}, 20000);
   ASSERT_TRUE(mission.ended());
   EXPECT_EQ(mission.status().state, "done");
   EXPECT_EQ(mission.status().rooms_searched, (std::vector<int>{1}));
