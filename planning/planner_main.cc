@@ -139,10 +139,12 @@ class PlannerNode {
     }
     if (!m.collected) return;
     mission_.onCollected(mb::Vec2(m.x, m.y), m.remaining);
-    // Now: the last collection ends the mission, and the run, before any further tick.
+    // Now: the last collection ends the mission, and the run, before any further tick,
+    // so its MISSION (done) goes out at once, tagged with the last tick answered.
     for (const std::string& line : mission_.takeLog()) {
       mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
     }
+    if (mission_.ended()) publishStatus(mission_.status(), m.utime, last_tick_);
   }
 
   void onPlan(const mb::room_plan_t& m) {
@@ -214,16 +216,7 @@ class PlannerNode {
     goal.tolerance = step.goal.tolerance;
     node_.publish("GOAL", goal);
 
-    mb::mission_status_t status;
-    status.utime = m.utime;
-    status.tick = m.tick;
-    status.state = step.status.state;
-    status.current_room = step.status.current_room;
-    status.rooms_searched = step.status.rooms_searched;
-    status.nsearched = static_cast<int>(status.rooms_searched.size());
-    status.marbles_collected = step.status.marbles_collected;
-    status.distance = step.status.distance;
-    node_.publish("MISSION", status);
+    publishStatus(step.status, m.utime, m.tick);
 
     if (step.ended && options_.quit_sim && !quit_sent_) {
       mb::sim_control_t quit{};
@@ -233,6 +226,19 @@ class PlannerNode {
       quit_sent_ = true;
       mb::logInfo("mission ended: asked the simulator to quit");
     }
+  }
+
+  void publishStatus(const pl::MissionStatus& s, std::int64_t utime, std::int64_t tick) {
+    mb::mission_status_t status;
+    status.utime = utime;
+    status.tick = tick;
+    status.state = s.state;
+    status.current_room = s.current_room;
+    status.rooms_searched = s.rooms_searched;
+    status.nsearched = static_cast<int>(status.rooms_searched.size());
+    status.marbles_collected = s.marbles_collected;
+    status.distance = s.distance;
+    node_.publish("MISSION", status);
   }
 
   const Options& options_;

@@ -19,7 +19,7 @@ if(TARGET marblebot-planner AND TARGET marblebot-sim AND TARGET marblebot-percep
   # Whole-chain determinism: two runs, identical MARBLE_EVENTs and final POSE_TRUTH.
   marblebot_integration_test(integration.mission_chain_determinism TIMEOUT 400 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/mission_determinism.sh ${CMAKE_SOURCE_DIR}
-    $<TARGET_FILE:mission_digest> ${MISSION_OUT}/determinism ${WORLDS}/smallworld.yaml 2)
+    $<TARGET_FILE:mission_digest> ${MISSION_OUT}/determinism ${WORLDS}/fiveroom.yaml 1)
   # Ctrl-C: tools/launch stops every process it started.
   marblebot_integration_test(integration.launch_sigint_leaves_no_process TIMEOUT 120 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/launch_sigint.sh ${CMAKE_SOURCE_DIR} ${MISSION_OUT}/sigint
