@@ -73,6 +73,9 @@ class PathPlanner {
 // and keeps no state between calls, so one planner may serve many queries.
 std::unique_ptr<PathPlanner> makePathPlanner(const GridMap& map, const PlannerConfig& config);
 
+// Sum of segment lengths (m).
+double polylineLength(const std::vector<Vec2>& points);
+
 // ---- Following a path: what the mission needs to stream waypoint GOALs and replan ----
 
 // Where a point lies relative to a polyline.

@@ -37,3 +37,6 @@ marblebot_executable(marblebot-goal-tour
 marblebot_executable(marblebot-run-picture
   SOURCES run_picture.cc
   DEPS marblebot_common marblebot::lcmtypes PkgConfig::OPENCV CLI11::CLI11)
+
+# In-process experiments (tools/experiments/).
+add_subdirectory(experiments)

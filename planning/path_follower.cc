@@ -1,0 +1,78 @@
+// Projection onto a path and the carrot-following waypoint stream (path_planner.h).
+#include <algorithm>
+#include <limits>
+
+#include "planning/path_planner.h"
+
+namespace marblebot::planning {
+
+PathProjection projectOntoPath(const std::vector<Vec2>& path, const Vec2& p) {
+  PathProjection best;
+  if (path.empty()) return best;
+  best.closest = path.front();
+  best.distance = (p - path.front()).norm();
+  double along = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Vec2 d = path[i + 1] - path[i];
+    const double len = d.norm();
+    const double t = len > 0.0 ? std::clamp((p - path[i]).dot(d) / (len * len), 0.0, 1.0) : 0.0;
+    const Vec2 q = path[i] + t * d;
+    const double dist = (p - q).norm();
+    if (dist < best.distance) {
+      best.segment = i;
+      best.closest = q;
+      best.distance = dist;
+      best.progress = along + t * len;
+    }
+    along += len;
+  }
+  best.remaining = along - best.progress;
+  return best;
+}
+
+namespace {
+
+// The point `s` metres along the path (clamped to its ends).
+Vec2 pointAt(const std::vector<Vec2>& path, double s) {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double len = (path[i + 1] - path[i]).norm();
+    if (s <= len) return path[i] + (len > 0.0 ? s / len : 0.0) * (path[i + 1] - path[i]);
+    s -= len;
+  }
+  return path.back();
+}
+
+}  // namespace
+
+Vec2 lookaheadPoint(const std::vector<Vec2>& path, const Vec2& p, double lookahead) {
+  if (path.empty()) return p;
+  return pointAt(path, projectOntoPath(path, p).progress + lookahead);
+}
+
+PathFollower::PathFollower(std::vector<Vec2> path, Config config)
+    : path_(std::move(path)), config_(config) {}
+
+PathFollower::Step PathFollower::step(const Vec2& robot) {
+  Step out;
+  if (path_.empty()) {
+    out.waypoint = robot;
+    out.final = true;
+    out.tolerance = config_.goal_tolerance;
+    return out;
+  }
+  const double total = polylineLength(path_);
+  const PathProjection at = projectOntoPath(path_, robot);
+  // Monotone progress: a path that doubles back near itself must not pull the carrot back.
+  progress_ = std::max(progress_, at.progress);
+  off_path_ = at.distance > config_.off_path_limit;
+  const double carrot = progress_ + config_.lookahead;
+  out.final = carrot >= total;
+  out.waypoint = out.final ? path_.back() : pointAt(path_, carrot);
+  out.tolerance = out.final ? config_.goal_tolerance : config_.pass_tolerance;
+  out.progress = progress_;
+  out.remaining = total - progress_;
+  out.off_path = at.distance;
+  return out;
+}
+
+}  // namespace marblebot::planning

@@ -1,0 +1,7 @@
+# Experiments: in-process evaluations (simulator + control + planning libraries together,
+# lockstep by construction). Each has a wrapper script beside it (tools/experiments/NAME).
+if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors AND TARGET marblebot_planning)
+  marblebot_executable(marblebot-planners-experiment
+    SOURCES planners_experiment.cc
+    DEPS marblebot_planning marblebot_control marblebot_sim PkgConfig::OPENCV CLI11::CLI11)
+endif()
