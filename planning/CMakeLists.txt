@@ -1,5 +1,7 @@
 # planning: rooms (room graph, segmentation, export), planners and the mission, as one pure
 # library. A plain list of sources: append yours.
+# Planners: brushfire map, A* and skeleton roadmap, smoothing, path following, tangent bug,
+# and the evaluation oracle (shortest any-angle path lengths, Held–Karp tours).
 marblebot_library(marblebot_planning
   SOURCES
     segmentation.cc
@@ -9,6 +11,8 @@ marblebot_library(marblebot_planning
     room_graph.cc
     room_export.cc
     room_picture.cc
+    brushfire.cc astar.cc roadmap.cc smoothing.cc path_planner.cc path_follower.cc
+    oracle.cc held_karp.cc tangent_bug.cc
   DEPS marblebot_common PkgConfig::OPENCV nlohmann_json::nlohmann_json)
 
 # marblebot-rooms: a world's room graph, segmentation score, CSV/JSON export, picture.
