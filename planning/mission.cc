@@ -57,9 +57,14 @@ void Mission::onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& m
       for (const Vec2& g : given_up_marbles_) {
         if ((g - m.position).norm() < config_.marble_match) fresh.state = MarbleState::kGivenUp;
       }
+      const std::string why = implausible(m.position);
+      if (!why.empty()) fresh.state = MarbleState::kIgnored;
       marbles_.emplace(m.id, fresh);
       if (fresh.state == MarbleState::kPending) {
         log("marble " + std::to_string(m.id) + " seen at " + at(m.position));
+      } else if (fresh.state == MarbleState::kIgnored) {
+        unreachable_this_tick_ = true;
+        log("marble " + std::to_string(m.id) + " at " + at(m.position) + " ignored: " + why);
       }
       continue;
     }
@@ -83,6 +88,25 @@ void Mission::onCollected(const Vec2& position, int remaining) {
       std::to_string(remaining) + " remaining");
   // At once: the simulator ends the run with the last marble, there may be no next tick.
   if (remaining == 0 && !ended()) end(Phase::kDone, "all_collected");
+}
+
+std::string Mission::implausible(const Vec2& marble) const {
+  if (planner_.clearance(marble) < config_.marble_min_clearance) {
+    return "too close to a wall for a marble (clearance " + fmt(planner_.clearance(marble), 2) +
+           " m)";
+  }
+  if (!last_position_) return "";
+  // Walk from the robot towards the centre, stopping a marble radius short (its near
+  // side is what the sensors saw): a wall cell on the way hides it.
+  const GridMap& grid = rooms_.grid();
+  const Vec2 d = marble - *last_position_;
+  const double reach = d.norm() - 0.5;
+  for (double t = 0.0; t < reach; t += 0.5 * grid.resolution()) {
+    if (grid.at(*last_position_ + t * d.normalized()) == Cell::kOccupied) {
+      return "a wall hides it from the robot at " + at(*last_position_);
+    }
+  }
+  return "";
 }
 
 void Mission::updateMarbles(std::int64_t utime) {
@@ -402,7 +426,6 @@ MissionStep Mission::step(std::int64_t utime, const Pose2D& pose) {
   if (last_position_) status_.distance += (robot - *last_position_).norm();
   last_position_ = robot;
   seen_.look(pose, config_.sensors);
-  unreachable_this_tick_ = false;
   new_path_.reset();
 
   MissionStep out;
@@ -434,6 +457,7 @@ MissionStep Mission::step(std::int64_t utime, const Pose2D& pose) {
   }
 
   updateState();
+  unreachable_this_tick_ = false;  // (set since the last step, sightings included)
   out.status = status_;
   out.path = std::move(new_path_);
   out.log = std::move(pending_log_);

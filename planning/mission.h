@@ -50,12 +50,15 @@ struct MissionConfig {
   // not worth the drive.
   double min_gain = 0.01;
   double viewpoint_tolerance = 0.6;  // m: a viewpoint is reached this close
-  double blocked_time = 8.0;         // s without `progress_step` of progress ⇒ replan
+  double blocked_time = 5.0;         // s without `progress_step` of progress ⇒ replan
   double progress_step = 0.5;        // m along the path (or closer to the target)
-  int max_replans = 3;               // per target, then it is given up
+  int max_replans = 2;               // per target, then it is given up
   double marble_match = 1.2;         // m: a collection this close is that marble
   double marble_forget = 2.0;        // s missing from MARBLES ⇒ forgotten
   double marble_approach = 3.0;      // m of path left: the goal becomes KIND_MARBLE
+  // A sighting whose centre is this close to a wall cannot be a marble (radius 0.5 m,
+  // spawned clear of walls) less the fusion's error: a circle fitted to a wall arc.
+  double marble_min_clearance = 0.3;  // m
   SensorFootprint sensors;
   ViewpointConfig viewpoints;
   PathFollower::Config follow{2.5, 1.5, 0.3, 1.0};
@@ -116,7 +119,9 @@ class Mission {
 
  private:
   enum class Phase { kWaiting, kSearching, kCollecting, kDone, kFailed };
-  enum class MarbleState { kPending, kCollected, kGivenUp };
+  // kIgnored: taken for a false detection when first seen (behind a wall, or where no
+  // marble fits); its id is never chased, but its place is not barred to a later sighting.
+  enum class MarbleState { kPending, kCollected, kGivenUp, kIgnored };
   struct Marble {
     Vec2 position;
     std::int64_t last_seen = 0;
@@ -136,6 +141,9 @@ class Mission {
   void buildRoomQueue(const Vec2& robot);
   void updateMarbles(std::int64_t utime);
   std::optional<int> nearestPendingMarble(const Vec2& robot) const;
+  // Why a new sighting cannot be a marble, or empty: its centre hidden from the robot by
+  // a wall of the map, or too close to a wall for a marble to stand there.
+  std::string implausible(const Vec2& marble) const;
   std::string targetName() const;
   // The target is abandoned (a marble stays given up; a viewpoint counts as failed).
   void giveUpTarget();

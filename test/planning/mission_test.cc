@@ -189,8 +189,8 @@ TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
       });
   for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
   EXPECT_TRUE(said_unreachable) << "MISSION says so";
-  EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00): ")) << "a log line names it";
-  EXPECT_TRUE(anyLine(run.log, "given up"));
+  EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00) ignored: too close to a wall"))
+      << "a log line names it";
   EXPECT_EQ(mission.status().state, "done") << "and the mission moves on";
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
 }
@@ -215,6 +215,26 @@ TEST_F(SmallWorld, ARobotThatNeverMovesEndsTheMissionInsteadOfLooping) {
   EXPECT_EQ(mission.status().end_reason, "all_rooms_searched");
   EXPECT_TRUE(anyLine(run.log, "no progress for 1.0 s: replanning"));
   EXPECT_TRUE(anyLine(run.log, "after 1 replans: given up"));
+}
+
+TEST(MissionRooms, AMarbleSeenThroughASlotTooNarrowIsGivenUpAndTheMissionMovesOn) {
+  // 20 × 10 m; a wall at x = 10 with a 0.4 m slot at y = 5: room 2 is in view through it,
+  // but the robot (radius 0.35 m) cannot pass.
+  const GridMap grid = boxMap(20.0, 10.0, {{9.8, 0.0, 10.2, 4.8}, {9.8, 5.2, 10.2, 10.0}});
+  const RoomGraph rooms = buildRoomGraph(grid, splitLabels(grid, 10.0), RoomSource::kLabelImage);
+  const auto planner = makePathPlanner(grid, PlannerConfig{});
+  Mission mission(rooms, *planner, MissionConfig{});
+  bool said_unreachable = false;
+  const Trace run =
+      drive(mission, Pose2D{3.0, 5.0, 0.0}, 20000, [&](std::int64_t utime, const Pose2D&) {
+        if (utime == 2 * kTick) mission.onMarbles(utime, {{5, Vec2(13.0, 5.0)}});
+      });
+  for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
+  ASSERT_TRUE(mission.ended());
+  EXPECT_TRUE(said_unreachable);
+  EXPECT_TRUE(anyLine(run.log, "marble 5 at (13.00, 5.00): unreachable")) << "names it";
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().rooms_given_up, (std::vector<int>{2}));
 }
 
 TEST(MissionRooms, ASealedRoomIsGivenUpAndTheRestIsSearched) {
