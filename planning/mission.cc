@@ -57,19 +57,22 @@ void Mission::onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& m
       for (const Vec2& g : given_up_marbles_) {
         if ((g - m.position).norm() < config_.marble_match) fresh.state = MarbleState::kGivenUp;
       }
-      const std::string why = implausible(m.position);
-      if (!why.empty()) fresh.state = MarbleState::kIgnored;
-      marbles_.emplace(m.id, fresh);
+      it = marbles_.emplace(m.id, fresh).first;
       if (fresh.state == MarbleState::kPending) {
         log("marble " + std::to_string(m.id) + " seen at " + at(m.position));
-      } else if (fresh.state == MarbleState::kIgnored) {
-        unreachable_this_tick_ = true;
-        log("marble " + std::to_string(m.id) + " at " + at(m.position) + " ignored: " + why);
       }
-      continue;
     }
-    it->second.last_seen = utime;
-    if (it->second.state == MarbleState::kPending) it->second.position = m.position;
+    Marble& marble = it->second;
+    marble.last_seen = utime;
+    if (marble.state != MarbleState::kPending) continue;
+    marble.position = m.position;
+    if (marble.flagged) continue;
+    const std::string why = implausible(m.position);
+    if (!why.empty()) {
+      marble.flagged = true;
+      unreachable_this_tick_ = true;
+      log("marble " + std::to_string(m.id) + " at " + at(m.position) + " not chased: " + why);
+    }
   }
 }
 
@@ -95,17 +98,6 @@ std::string Mission::implausible(const Vec2& marble) const {
     return "too close to a wall for a marble (clearance " + fmt(planner_.clearance(marble), 2) +
            " m)";
   }
-  if (!last_position_) return "";
-  // Walk from the robot towards the centre, stopping a marble radius short (its near
-  // side is what the sensors saw): a wall cell on the way hides it.
-  const GridMap& grid = rooms_.grid();
-  const Vec2 d = marble - *last_position_;
-  const double reach = d.norm() - 0.5;
-  for (double t = 0.0; t < reach; t += 0.5 * grid.resolution()) {
-    if (grid.at(*last_position_ + t * d.normalized()) == Cell::kOccupied) {
-      return "a wall hides it from the robot at " + at(*last_position_);
-    }
-  }
   return "";
 }
 
@@ -127,7 +119,7 @@ std::optional<int> Mission::nearestPendingMarble(const Vec2& robot) const {
   std::optional<int> best;
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& [id, m] : marbles_) {
-    if (m.state != MarbleState::kPending) continue;
+    if (m.state != MarbleState::kPending || !implausible(m.position).empty()) continue;
     const double d = (m.position - robot).norm();
     if (d < best_d) best = id, best_d = d;
   }

@@ -119,13 +119,12 @@ class Mission {
 
  private:
   enum class Phase { kWaiting, kSearching, kCollecting, kDone, kFailed };
-  // kIgnored: taken for a false detection when first seen (behind a wall, or where no
-  // marble fits); its id is never chased, but its place is not barred to a later sighting.
-  enum class MarbleState { kPending, kCollected, kGivenUp, kIgnored };
+  enum class MarbleState { kPending, kCollected, kGivenUp };
   struct Marble {
     Vec2 position;
     std::int64_t last_seen = 0;
     MarbleState state = MarbleState::kPending;
+    bool flagged = false;  // its implausible position was logged once
   };
   struct Target {
     GoalKind kind = GoalKind::kWaypoint;  // kWaypoint: a viewpoint; kMarble: a marble
@@ -141,8 +140,9 @@ class Mission {
   void buildRoomQueue(const Vec2& robot);
   void updateMarbles(std::int64_t utime);
   std::optional<int> nearestPendingMarble(const Vec2& robot) const;
-  // Why a new sighting cannot be a marble, or empty: its centre hidden from the robot by
-  // a wall of the map, or too close to a wall for a marble to stand there.
+  // Why a sighting cannot be a marble where it is now, or empty: too close to a wall of
+  // the map for a marble to stand there (a circle fitted to a wall, a far camera
+  // detection). Judged afresh each time: the fused estimate improves as the robot nears.
   std::string implausible(const Vec2& marble) const;
   std::string targetName() const;
   // The target is abandoned (a marble stays given up; a viewpoint counts as failed).

@@ -189,7 +189,7 @@ TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
       });
   for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
   EXPECT_TRUE(said_unreachable) << "MISSION says so";
-  EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00) ignored: too close to a wall"))
+  EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00) not chased: too close to a wall"))
       << "a log line names it";
   EXPECT_EQ(mission.status().state, "done") << "and the mission moves on";
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u);

@@ -5,3 +5,9 @@ if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors AND TARGET marblebot_pl
     SOURCES planners_experiment.cc
     DEPS marblebot_planning marblebot_control marblebot_sim PkgConfig::OPENCV CLI11::CLI11)
 endif()
+# The oracle tour of a recorded mission run (tools/experiments/mission).
+if(TARGET marblebot_planning)
+  marblebot_executable(marblebot-mission-oracle
+    SOURCES mission_oracle.cc
+    DEPS marblebot_planning marblebot::lcmtypes PkgConfig::LCM nlohmann_json::nlohmann_json CLI11::CLI11)
+endif()
