@@ -120,6 +120,7 @@ std::optional<int> Mission::nearestPendingMarble(const Vec2& robot) const {
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& [id, m] : marbles_) {
     if (m.state != MarbleState::kPending || !implausible(m.position).empty()) continue;
+    if (now_utime_ < m.retry_utime) continue;
     const double d = (m.position - robot).norm();
     if (d < best_d) best = id, best_d = d;
   }
@@ -347,6 +348,17 @@ bool Mission::follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal) {
     const std::string why = blocked ? "no progress for " + fmt(config_.blocked_time) + " s"
                                     : "off the path by " + fmt(s.off_path, 2) + " m";
     if (++t.replans > config_.max_replans) {
+      auto it = marbles_.find(t.id);
+      if (t.kind == GoalKind::kMarble && it != marbles_.end() &&
+          ++it->second.attempts < config_.marble_attempts) {
+        // Stuck on the way is not proof it cannot be reached: try again later, from
+        // wherever the search has taken the robot by then.
+        it->second.retry_utime = utime + micros(config_.marble_retry);
+        log(targetName() + ": " + why + " after " + std::to_string(config_.max_replans) +
+            " replans: left for " + fmt(config_.marble_retry, 0) + " s");
+        target_.reset();
+        return false;
+      }
       log(targetName() + ": " + why + " after " + std::to_string(config_.max_replans) +
           " replans: given up");
       giveUpTarget();
@@ -415,6 +427,7 @@ std::vector<std::string> Mission::takeLog() {
 MissionStep Mission::step(std::int64_t utime, const Pose2D& pose) {
   const Vec2 robot(pose.x, pose.y);
   if (!start_utime_) start_utime_ = utime;
+  now_utime_ = utime;
   if (last_position_) status_.distance += (robot - *last_position_).norm();
   last_position_ = robot;
   seen_.look(pose, config_.sensors);

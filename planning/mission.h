@@ -53,6 +53,8 @@ struct MissionConfig {
   double blocked_time = 5.0;         // s without `progress_step` of progress ⇒ replan
   double progress_step = 0.5;        // m along the path (or closer to the target)
   int max_replans = 2;               // per target, then it is given up
+  int marble_attempts = 2;           // stuck approaches to one marble before it is given up
+  double marble_retry = 60.0;        // s before a stuck marble is tried again
   double marble_match = 1.2;         // m: a collection this close is that marble
   double marble_forget = 2.0;        // s missing from MARBLES ⇒ forgotten
   double marble_approach = 3.0;      // m of path left: the goal becomes KIND_MARBLE
@@ -124,7 +126,9 @@ class Mission {
     Vec2 position;
     std::int64_t last_seen = 0;
     MarbleState state = MarbleState::kPending;
-    bool flagged = false;  // its implausible position was logged once
+    bool flagged = false;          // its implausible position was logged once
+    int attempts = 0;              // approaches that got stuck
+    std::int64_t retry_utime = 0;  // not chased again before this
   };
   struct Target {
     GoalKind kind = GoalKind::kWaypoint;  // kWaypoint: a viewpoint; kMarble: a marble
@@ -183,6 +187,7 @@ class Mission {
   std::map<int, Marble> marbles_;
   std::vector<Vec2> given_up_marbles_;  // positions: a re-detected marble there stays given up
   int remaining_ = -1;                  // from MARBLE_EVENT; -1 before the first
+  std::int64_t now_utime_ = 0;          // of the current step
   std::optional<std::vector<Vec2>> new_path_;
   bool unreachable_this_tick_ = false;
   std::vector<std::string> pending_log_;
