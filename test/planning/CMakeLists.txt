@@ -1,3 +1,10 @@
+# Unit tests of the planning library, one binary per area; append yours.
+marblebot_test(planning_rooms_test
+  SOURCES room_graph_test.cc room_paths_test.cc room_export_test.cc segmentation_test.cc
+          rooms_tool_test.cc
+  DEPS marblebot_planning)
+add_dependencies(planning_rooms_test marblebot-rooms)
+
 # The mission: coverage, viewpoints and the state machine on the real room graph and planner.
 if(TARGET marblebot_mission)
   marblebot_test(mission_test
