@@ -65,7 +65,12 @@ PathFollower::Step PathFollower::step(const Vec2& robot) {
   // Monotone progress: a path that doubles back near itself must not pull the carrot back.
   progress_ = std::max(progress_, at.progress);
   off_path_ = at.distance > config_.off_path_limit;
-  const double carrot = progress_ + config_.lookahead;
+  double carrot = progress_ + config_.lookahead;
+  // A carrot already within the pass tolerance would make the controller stop there
+  // ("arrived") with the robot no nearer the goal: move it on along the path.
+  while (carrot < total && (pointAt(path_, carrot) - robot).norm() < config_.pass_tolerance) {
+    carrot += config_.lookahead;
+  }
   out.final = carrot >= total;
   out.waypoint = out.final ? path_.back() : pointAt(path_, carrot);
   out.tolerance = out.final ? config_.goal_tolerance : config_.pass_tolerance;

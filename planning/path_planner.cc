@@ -79,7 +79,9 @@ class GridPlanner final : public PathPlanner {
       return fail(PlanStatus::kStartInWall,
                   describe("start", start) + " is closer to a wall than the robot radius");
     }
-    const auto g = snap(goal);
+    // The goal snaps only to cells the start can reach: a goal beside a doorway the robot
+    // does not fit through must not jump to the far side.
+    const auto g = snap(goal, components_.at<int>(s->row, s->col));
     if (!g) {
       return fail(PlanStatus::kGoalInWall,
                   describe("goal", goal) + " is closer to a wall than the robot radius");
@@ -127,11 +129,16 @@ class GridPlanner final : public PathPlanner {
     return out;
   }
 
-  // The cell of `p`, or the nearest one within snap_radius where the robot fits.
-  std::optional<Pixel> snap(const Vec2& p) const {
+  // The cell of `p`, or the nearest one within snap_radius where the robot fits (in
+  // free component `component` when given).
+  std::optional<Pixel> snap(const Vec2& p, int component = -1) const {
     const GridMap& map = brushfire_.map();
     const Pixel c = map.worldToPixel(p);
-    if (brushfire_.at(c) >= config_.robot_radius) return c;
+    if (brushfire_.at(c) >= config_.robot_radius) return c;  // fits where it is
+    const auto fits = [&](Pixel q) {
+      return brushfire_.at(q) >= config_.robot_radius &&
+             (component < 0 || components_.at<int>(q.row, q.col) == component);
+    };
     const int reach = static_cast<int>(std::ceil(config_.snap_radius / map.resolution()));
     std::optional<Pixel> best;
     int best_d2 = reach * reach + 1;
@@ -139,7 +146,7 @@ class GridPlanner final : public PathPlanner {
       for (int dc = -reach; dc <= reach; ++dc) {
         const Pixel q{c.col + dc, c.row + dr};
         const int d2 = dr * dr + dc * dc;
-        if (d2 < best_d2 && brushfire_.at(q) >= config_.robot_radius) {
+        if (d2 < best_d2 && fits(q)) {
           best = q;
           best_d2 = d2;
         }

@@ -38,7 +38,7 @@ const char* bugModeName(BugMode mode) {
 TangentBug::TangentBug(const TangentBugConfig& config, const Vec2& goal)
     : config_(config), goal_(goal), best_heuristic_(kInf) {}
 
-std::vector<TangentBug::Beam> TangentBug::beams(const LaserScan& scan, const Pose2D& pose) const {
+std::vector<TangentBug::Beam> TangentBug::beams(const LaserScan& scan, const Pose2D& pose) {
   std::vector<Beam> out;
   out.reserve(scan.ranges.size());
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
@@ -105,6 +105,7 @@ BugStep TangentBug::step(const LaserScan& scan, const Pose2D& pose) {
     return out;
   }
   const Vec2 sensor = toParent(pose, scan.mount);
+  heading_ = {std::cos(pose.theta), std::sin(pose.theta)};
   const auto bs = beams(scan, pose);
   if (mode_ == BugMode::kBoundaryFollowing) {
     out = followBoundary(bs, sensor, robot);
@@ -129,9 +130,10 @@ BugStep TangentBug::motionToGoal(const std::vector<Beam>& bs, const Vec2& sensor
   double best = kInf;
   Vec2 chosen = goal_;
   const Vec2 goal_dir = (goal_ - robot).normalized();
-  for (std::size_t i = 0; i + 1 < bs.size(); ++i) {
+  const bool circle = config_.memory > 0.0;  // the polar profile closes on itself
+  for (std::size_t i = 0; i + (circle ? 0 : 1) < bs.size(); ++i) {
     const Beam& a = bs[i];
-    const Beam& b = bs[i + 1];
+    const Beam& b = bs[(i + 1) % bs.size()];
     if (std::abs(a.range - b.range) < config_.jump) continue;
     const bool a_near = a.range < b.range;
     const Beam& near = a_near ? a : b;
@@ -176,7 +178,7 @@ BugStep TangentBug::followBoundary(const std::vector<Beam>& bs, const Vec2& sens
   followed_ += (robot - last_robot_).norm();
   last_robot_ = robot;
   // The followed obstacle: the nearest hit on its side (or ahead).
-  const Vec2 heading = bs.empty() ? Vec2(1.0, 0.0) : bs[bs.size() / 2].direction;
+  const Vec2 heading = heading_;
   double nearest = kInf;
   Vec2 wall = robot;
   for (const Beam& b : bs) {
@@ -197,7 +199,9 @@ BugStep TangentBug::followBoundary(const std::vector<Beam>& bs, const Vec2& sens
   // Leave when the goal is in free view, or the boundary in view now comes nearer the
   // goal than any seen since following began (d_reach < d_followed).
   const double d_reach = reachDistance(bs, sensor);
-  if (corridorFree(bs, sensor, goal_) || d_reach < d_followed_ - config_.leave_margin) {
+  const bool settled = followed_ >= config_.min_follow;
+  if (corridorFree(bs, sensor, goal_) ||
+      (settled && d_reach < d_followed_ - config_.leave_margin)) {
     mode_ = BugMode::kMotionToGoal;
     best_heuristic_ = kInf;
     return out;  // the caller continues with motion to goal

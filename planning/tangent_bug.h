@@ -14,6 +14,8 @@
 // loop says the goal cannot be reached.
 #pragma once
 
+#include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -34,9 +36,14 @@ struct TangentBugConfig {
   double follow_lookahead = 1.5;  // m
   double minimum_rise = 1.0;      // m, heuristic rise that flags a local minimum
   double leave_margin = 0.3;      // m, d_reach must beat d_followed by this
+  double min_follow = 1.5;        // m followed before leaving is considered (no flip-flop)
   double loop_radius = 1.0;       // m, back this near the follow start ⇒ a loop ...
   double loop_min_travel = 8.0;   // m ... once at least this far followed
   double goal_tolerance = 0.3;    // m
+  // The lidar sees 260°: hits from the last `memory` seconds of scans fill the blind
+  // sector behind the robot (a 1° polar profile around it), so an opening just passed is
+  // still an endpoint. 0 = the current scan only, as the seed.
+  double memory = 0.0;  // s
 };
 
 enum class BugMode { kMotionToGoal, kBoundaryFollowing, kArrived, kUnreachable };
@@ -63,7 +70,9 @@ class TangentBug {
     double range;    // m, range_max where there was no return
     bool hit;        // a finite return
   };
-  std::vector<Beam> beams(const LaserScan& scan, const Pose2D& pose) const;
+  std::vector<Beam> beams(const LaserScan& scan, const Pose2D& pose);
+  std::vector<Beam> withMemory(const std::vector<Beam>& now, const Vec2& sensor, std::int64_t utime,
+                               double range_max);
   bool corridorFree(const std::vector<Beam>& beams, const Vec2& from, const Vec2& to) const;
   BugStep motionToGoal(const std::vector<Beam>& beams, const Vec2& sensor, const Vec2& robot);
   BugStep followBoundary(const std::vector<Beam>& beams, const Vec2& sensor, const Vec2& robot);
@@ -80,6 +89,8 @@ class TangentBug {
   Vec2 follow_start_ = Vec2::Zero();
   Vec2 last_robot_ = Vec2::Zero();
   double followed_ = 0.0;  // m travelled while following
+  Vec2 heading_ = Vec2(1.0, 0.0);
+  std::deque<std::pair<std::int64_t, Vec2>> memory_;  // (utime, world hit)
 };
 
 }  // namespace marblebot::planning

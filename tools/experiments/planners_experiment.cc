@@ -8,6 +8,7 @@
 // --csv, --png.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -104,6 +105,7 @@ struct Options {
   double time_base = 30.0;  // s, limit = base + factor · oracle / max speed
   double time_factor = 4.0;
   pl::PathFollower::Config follow;
+  bool trace = false;  // one stderr line per scan (tangent bug)
 };
 
 // Drives one run: `goal_for` gives the GOAL each lidar tick (and says when to give up).
@@ -207,6 +209,11 @@ Run runBug(const mb::World& world, const mb::sim::SimConfig& sim_config,
         [&](const ctl::Scan& scan, const mb::Pose2D& pose, std::int64_t utime, bool* final,
             std::string* stop) {
           const pl::BugStep step = bug.step(scan, pose);
+          if (options.trace) {
+            std::fprintf(stderr, "t=%.1f pose=(%.2f,%.2f,%.2f) %s -> (%.2f,%.2f)\n",
+                         static_cast<double>(utime) * 1e-6, pose.x, pose.y, pose.theta,
+                         pl::bugModeName(step.mode), step.waypoint.x(), step.waypoint.y());
+          }
           if (step.mode == pl::BugMode::kUnreachable) *stop = "tangent bug: loop, unreachable";
           *final = step.final;
           return ctl::Goal{utime, ctl::GoalKind::kWaypoint, step.waypoint, step.tolerance};
@@ -354,6 +361,7 @@ int main(int argc, char** argv) {
   app.add_option("--room-clearance", room_clearance,
                  "room goal: least clearance to the walls (default 1 m)");
   app.add_option("--room", only_room, "only this room label");
+  app.add_flag("--trace", options.trace, "tangent bug: one line per scan on stderr");
   app.add_option("--csv", csv_path, "one row per run");
   app.add_option("--png", png_path, "all paths over the map");
   return mb::runMain(kName, app, argc, argv, [&] {

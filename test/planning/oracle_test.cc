@@ -1,0 +1,120 @@
+// The oracle (Lazy Theta* on the fine C-space grid) against an analytic shortest path,
+// and Held–Karp against brute force.
+#include "planning/oracle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "planning/held_karp.h"
+#include "test/planning/small_maps.h"
+
+namespace marblebot::planning {
+namespace {
+
+using testing::boxRows;
+using testing::fill;
+using testing::textMap;
+
+// A 4 m square block centred in a 30 m × 20 m room; start and goal 12 m either side of
+// its centre on its axis. For a disc of radius r the C-space obstacle is the square grown
+// by r with rounded corners, so the shortest path is: tangent from the start to the arc
+// of radius r around the near top corner, that arc, the top edge, then the mirror image.
+double analyticAroundSquare(double half, double reach, double r) {
+  const double dx = reach - half;  // start to the corner, along x
+  const double d = std::hypot(dx, half);
+  const double tangent = std::sqrt(d * d - r * r);
+  const double theta = std::atan2(half, dx) + std::asin(r / d);  // tangent's climb angle
+  return 2.0 * (tangent + r * theta) + 2.0 * half;
+}
+
+TEST(Oracle, AroundASquareBlockMatchesTheAnalyticLengthWithinHalfAPercent) {
+  auto rows = boxRows(300, 200);  // 0.1 m cells
+  fill(rows, 130, 80, 170, 120);  // 4 m block, centred at (15, 10)
+  const GridMap map = textMap(rows, 0.1);
+  const Vec2 start(3.0, 10.0);
+  const Vec2 goal(27.0, 10.0);
+  for (double r : {0.3, 0.6}) {
+    const Oracle oracle(map, {r, 2, 0.5});
+    const auto length = oracle.length(start, goal);
+    ASSERT_TRUE(length);
+    const double exact = analyticAroundSquare(2.0, 12.0, r);
+    const double error = (*length - exact) / exact;
+    std::printf("oracle radius %.1f: %.4f m, analytic %.4f m, error %+.3f %%\n", r, *length, exact,
+                100.0 * error);
+    EXPECT_LT(std::abs(error), 0.005);
+    EXPECT_GT(*length, 24.0);  // not the straight line through the block
+  }
+}
+
+TEST(Oracle, StraightWhereThereIsLineOfSightAndNoneThroughWalls) {
+  auto rows = boxRows(100, 60);
+  fill(rows, 48, 0, 52, 60);
+  const GridMap map = textMap(rows, 0.1);
+  const Oracle oracle(map, {0.3, 2, 0.5});
+  const auto l = oracle.length({1.0, 1.0}, {4.0, 5.0});
+  ASSERT_TRUE(l);
+  EXPECT_NEAR(*l, 5.0, 1e-9);
+  EXPECT_FALSE(oracle.length({1.0, 1.0}, {8.0, 5.0}));  // other side of a closed wall
+  EXPECT_FALSE(oracle.length({1.0, 1.0}, {5.0, 3.0}));  // in the wall
+  const auto many = oracle.lengthsFrom({1.0, 1.0}, {{4.0, 5.0}, {8.0, 5.0}, {1.0, 1.0}});
+  ASSERT_EQ(many.size(), 3u);
+  EXPECT_NEAR(many[0].value_or(-1), 5.0, 1e-9);
+  EXPECT_FALSE(many[1]);
+  EXPECT_NEAR(many[2].value_or(-1), 0.0, 1e-9);
+}
+
+std::vector<std::vector<double>> euclidean(const std::vector<Vec2>& p) {
+  std::vector<std::vector<double>> d(p.size(), std::vector<double>(p.size()));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = 0; j < p.size(); ++j) d[i][j] = (p[i] - p[j]).norm();
+  }
+  return d;
+}
+
+TEST(HeldKarp, MatchesBruteForceOnEightPoints) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 50.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Vec2> points;
+    for (int i = 0; i < 9; ++i) points.emplace_back(u(rng), u(rng));  // start + 8 marbles
+    auto dist = euclidean(points);
+    if (trial % 2) {
+      // Asymmetric lengths too (the DP must not assume symmetry).
+      for (auto& row : dist) {
+        for (double& v : row) v *= 1.0 + 0.5 * u(rng) / 50.0;
+      }
+    }
+    const Tour hk = heldKarp(dist);
+    const Tour brute = bruteForceTour(dist);
+    EXPECT_NEAR(hk.length, brute.length, 1e-6 * brute.length) << "trial " << trial;
+    ASSERT_EQ(hk.order.size(), 8u);
+    std::vector<int> sorted = hk.order;
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(sorted[i], i + 1);
+  }
+}
+
+TEST(HeldKarp, EdgeCases) {
+  EXPECT_TRUE(heldKarp({{0.0}}).order.empty());
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(std::isinf(heldKarp({{0, inf}, {inf, 0}}).length));  // unreachable marble
+  EXPECT_THROW(heldKarp(std::vector<std::vector<double>>(22, std::vector<double>(22, 1.0))),
+               std::invalid_argument);
+}
+
+TEST(OracleTour, OnTheOracleLengthsAndAtTopSpeed) {
+  auto rows = boxRows(100, 60);
+  fill(rows, 48, 20, 52, 60);  // a wall open at its north end
+  const GridMap map = textMap(rows, 0.1);
+  const Oracle oracle(map, {0.3, 1, 0.5});
+  const OracleTour t = oracleTour(oracle, {1.0, 1.0}, {{8.0, 1.0}, {3.0, 1.0}}, 1.2);
+  EXPECT_EQ(t.tour.order, (std::vector<int>{2, 1}));  // the near one first
+  EXPECT_NEAR(t.dist[0][2], 2.0, 1e-9);
+  EXPECT_GT(t.dist[2][1], 8.0);  // over the wall's north end, not the 5 m straight line
+  EXPECT_NEAR(t.time, t.tour.length / 1.2, 1e-9);
+}
+
+}  // namespace
+}  // namespace marblebot::planning

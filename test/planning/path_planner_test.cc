@@ -1,0 +1,158 @@
+// The model-based planners (A* on the clearance-weighted grid and the skeleton roadmap)
+// against the oracle on small maps, their closest approach, and every failure status.
+#include "planning/path_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "planning/oracle.h"
+#include "test/planning/small_maps.h"
+
+namespace marblebot::planning {
+namespace {
+
+using testing::boxRows;
+using testing::fill;
+using testing::textMap;
+
+// 20 m × 12 m at 0.1 m: a wall across the middle with a 2 m gap near its north end, and a
+// 2 m square block in the east half.
+GridMap wallWithGap() {
+  auto rows = boxRows(200, 120);
+  fill(rows, 95, 0, 105, 120);
+  fill(rows, 95, 15, 105, 35, '.');
+  fill(rows, 140, 50, 160, 70);
+  return textMap(rows, 0.1);
+}
+
+PlannerConfig config(PlannerKind kind) {
+  PlannerConfig c;
+  c.kind = kind;
+  c.robot_radius = 0.5;
+  c.comfort_clearance = 1.0;
+  return c;
+}
+
+class PlannerKinds : public ::testing::TestWithParam<PlannerKind> {};
+
+TEST_P(PlannerKinds, PathIsNearTheOracleAndKeepsItsClearance) {
+  const GridMap map = wallWithGap();
+  const auto planner = makePathPlanner(map, config(GetParam()));
+  const Oracle oracle(map, {0.3, 2, 0.5});
+  const std::vector<std::pair<Vec2, Vec2>> queries = {
+      {{3.0, 3.0}, {17.0, 3.0}}, {{3.0, 10.0}, {18.0, 9.0}}, {{12.0, 2.0}, {18.5, 10.5}}};
+  for (const auto& [a, b] : queries) {
+    const Path path = planner->plan(a, b);
+    ASSERT_TRUE(path.ok()) << path.reason;
+    EXPECT_EQ(path.points.front(), a);
+    EXPECT_EQ(path.points.back(), b);
+    const auto shortest = oracle.length(a, b);
+    ASSERT_TRUE(shortest);
+    // Longer than the shortest path for a 0.3 m robot (it keeps 0.5 m and prefers 1 m),
+    // but not by much: A* within 10 %, the roadmap (which must reach the skeleton first)
+    // within 30 % (measured: docs/planning.md).
+    EXPECT_GE(path.length, *shortest - 0.05);
+    const double bound = GetParam() == PlannerKind::kAStar ? 1.1 : 1.3;
+    EXPECT_LE(path.length, bound * *shortest)
+        << "from " << a.transpose() << " to " << b.transpose();
+    // Closest approach: never nearer a wall than the robot radius (sampled along every
+    // segment on the distance map; its cells are exact to half a cell).
+    EXPECT_GE(path.min_clearance, 0.5 - 0.05);
+    EXPECT_GE(planner->clearance(path.points[path.points.size() / 2]), 0.45);
+  }
+}
+
+TEST_P(PlannerKinds, SaysWhyThereIsNoPath) {
+  auto rows = boxRows(100, 60);
+  fill(rows, 48, 0, 52, 60);  // a closed wall: west and east halves do not meet
+  const GridMap map = textMap(rows, 0.1);
+  const auto planner = makePathPlanner(map, config(GetParam()));
+  Path p = planner->plan({2.0, 3.0}, {8.0, 3.0});
+  EXPECT_EQ(p.status, PlanStatus::kUnreachable) << p.reason;
+  EXPECT_NE(p.reason.find("goal (8.00, 3.00)"), std::string::npos) << p.reason;
+  EXPECT_TRUE(p.points.empty());
+  p = planner->plan({2.0, 3.0}, {5.0, 3.0});  // inside the wall
+  EXPECT_EQ(p.status, PlanStatus::kGoalInWall) << p.reason;
+  p = planner->plan({2.0, 3.0}, {0.35, 3.0});        // free, but too close to the wall to fit ...
+  EXPECT_EQ(p.status, PlanStatus::kOk) << p.reason;  // ... within snap_radius: moved off it
+  EXPECT_GE(planner->clearance(p.points.back()), 0.5);
+  p = planner->plan({5.0, 3.0}, {2.0, 3.0});
+  EXPECT_EQ(p.status, PlanStatus::kStartInWall) << p.reason;
+  p = planner->plan({2.0, 3.0}, {20.0, 3.0});
+  EXPECT_EQ(p.status, PlanStatus::kOutsideMap) << p.reason;
+}
+
+TEST_P(PlannerKinds, GoalInANarrowGapIsAWallForThisRadius) {
+  auto rows = boxRows(100, 60);
+  fill(rows, 48, 0, 52, 60);
+  fill(rows, 48, 28, 52, 34, '.');  // a 0.6 m gap: too narrow for 2 × 0.5 m
+  const GridMap map = textMap(rows, 0.1);
+  const auto planner = makePathPlanner(map, config(GetParam()));
+  EXPECT_EQ(planner->plan({2.0, 3.0}, {8.0, 3.0}).status, PlanStatus::kUnreachable);
+  const Path p = planner->plan({2.0, 3.0}, {5.0, 2.9});
+  EXPECT_EQ(p.status, PlanStatus::kGoalInWall) << p.reason;
+}
+
+TEST_P(PlannerKinds, AGapTooNarrowForTheRobotIsNotAShortcut) {
+  // A wall with a 0.8 m gap in the middle (too narrow for 2 × 0.5 m) and a 2 m one at
+  // its north end: the path must go the long way.
+  auto rows = boxRows(100, 100);
+  fill(rows, 48, 0, 52, 100);
+  fill(rows, 48, 46, 52, 54, '.');
+  fill(rows, 48, 2, 52, 22, '.');
+  const GridMap map = textMap(rows, 0.1);
+  const auto planner = makePathPlanner(map, config(GetParam()));
+  const Path p = planner->plan({2.0, 5.0}, {8.0, 5.0});
+  ASSERT_TRUE(p.ok()) << p.reason;
+  EXPECT_GE(p.min_clearance, 0.45);
+  EXPECT_GT(p.length, 8.0);  // up to the north gap and back down, not 6 m straight
+}
+
+INSTANTIATE_TEST_SUITE_P(Planning, PlannerKinds,
+                         ::testing::Values(PlannerKind::kAStar, PlannerKind::kRoadmap),
+                         [](const auto& p) { return std::string(plannerKindName(p.param)); });
+
+TEST(PathFollower, CarrotRunsAheadAndProgressNeverGoesBack) {
+  const std::vector<Vec2> path = {{0, 0}, {10, 0}, {10, 10}};
+  PathFollower follower(path, {2.0, 1.5, 0.3, 1.0});
+  auto s = follower.step({1.0, 0.2});
+  EXPECT_NEAR(s.waypoint.x(), 3.0, 1e-9);
+  EXPECT_NEAR(s.progress, 1.0, 1e-9);
+  EXPECT_NEAR(s.remaining, 19.0, 1e-9);
+  EXPECT_NEAR(s.off_path, 0.2, 1e-9);
+  EXPECT_FALSE(s.final);
+  s = follower.step({0.5, 0.0});  // pushed back: the carrot stays
+  EXPECT_NEAR(s.progress, 1.0, 1e-9);
+  s = follower.step({9.5, 3.0});  // beyond the corner, 0.5 m off the second leg
+  EXPECT_NEAR(s.waypoint.y(), 5.0, 1e-9);
+  EXPECT_FALSE(follower.offPath());
+  s = follower.step({7.0, 3.0});
+  EXPECT_TRUE(follower.offPath());  // 3 m from the path: the mission replans
+  s = follower.step({10.0, 8.5});
+  EXPECT_TRUE(s.final);
+  EXPECT_EQ(s.waypoint, Vec2(10, 10));
+  EXPECT_DOUBLE_EQ(s.tolerance, 0.3);
+}
+
+TEST(PathFollower, ACarrotWithinThePassToleranceMovesOn) {
+  // A path that comes back near itself: the projection stays on the first leg while the
+  // robot stands on the last, within the pass tolerance of the carrot; it must move on.
+  const std::vector<Vec2> path = {{0, 0}, {4, 0}, {4, 0.6}, {0, 0.6}, {0, 5}};
+  PathFollower follower(path, {2.0, 1.5, 0.3, 1.0});
+  const Vec2 robot(3.6, 0.3);
+  const auto s = follower.step(robot);
+  EXPECT_GT((s.waypoint - robot).norm(), 1.0) << s.waypoint.transpose();
+}
+
+TEST(PathProjection, DistanceProgressRemaining) {
+  const std::vector<Vec2> path = {{0, 0}, {4, 0}, {4, 3}};
+  const auto p = projectOntoPath(path, {5.0, 1.0});
+  EXPECT_EQ(p.segment, 1u);
+  EXPECT_NEAR(p.distance, 1.0, 1e-12);
+  EXPECT_NEAR(p.progress, 5.0, 1e-12);
+  EXPECT_NEAR(p.remaining, 2.0, 1e-12);
+  EXPECT_NEAR(lookaheadPoint(path, {2.0, -1.0}, 3.0).y(), 1.0, 1e-12);
+  EXPECT_EQ(lookaheadPoint(path, {2.0, -1.0}, 30.0), Vec2(4, 3));
+}
+
+}  // namespace
+}  // namespace marblebot::planning
