@@ -100,6 +100,29 @@ std::vector<Target> roomTargets(const mb::World& world, double clearance) {
   return out;
 }
 
+// Without room labels (a bare floor plan): the most open points, greedily, each at least
+// `spacing` from the others (a stand-in for room interiors; labelled 1..n by openness).
+std::vector<Target> openPoints(const mb::World& world, int count, double spacing) {
+  const cv::Mat c = mb::clearanceMetres(world.grid);
+  std::vector<std::pair<float, mb::Pixel>> cells;
+  for (int r = 0; r < c.rows; ++r) {
+    for (int col = 0; col < c.cols; ++col) {
+      if (c.at<float>(r, col) >= 1.0f) cells.push_back({c.at<float>(r, col), {col, r}});
+    }
+  }
+  std::stable_sort(cells.begin(), cells.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Target> out;
+  for (const auto& [clear, px] : cells) {
+    if (static_cast<int>(out.size()) >= count) break;
+    const mb::Vec2 p = world.grid.pixelCentre(px);
+    bool far = true;
+    for (const Target& t : out) far &= (t.point - p).norm() >= spacing;
+    if (far) out.push_back({static_cast<int>(out.size()) + 1, p, 0.0});
+  }
+  return out;
+}
+
 struct Options {
   double tolerance = 0.3;   // m, the final goal
   double time_base = 30.0;  // s, limit = base + factor · oracle / max speed
@@ -348,6 +371,8 @@ int main(int argc, char** argv) {
   double comfort = 1.2;
   double room_clearance = 1.0;
   int only_room = 0;
+  int open_points = 14;
+  double open_spacing = 8.0;
   Options options;
   app.add_option("--world", world_path, "world YAML or floor-plan image (default bigworld)");
   app.add_option("--sim-config", sim_config_path, "simulator YAML");
@@ -361,14 +386,15 @@ int main(int argc, char** argv) {
   app.add_option("--room-clearance", room_clearance,
                  "room goal: least clearance to the walls (default 1 m)");
   app.add_option("--room", only_room, "only this room label");
+  app.add_option("--open-points", open_points,
+                 "world without room labels: this many most open points as goals (default 14)");
+  app.add_option("--open-spacing", open_spacing, "... at least this far apart (default 8 m)");
   app.add_flag("--trace", options.trace, "tangent bug: one line per scan on stderr");
   app.add_option("--csv", csv_path, "one row per run");
   app.add_option("--png", png_path, "all paths over the map");
   return mb::runMain(kName, app, argc, argv, [&] {
     const mb::World world = mb::loadWorld(world_path);
-    if (world.rooms.empty()) {
-      throw mb::InputError(world_path, "rooms", "the world has no room label image");
-    }
+
     mb::sim::SimConfig sim_config =
         sim_config_path.empty() ? mb::sim::SimConfig{} : mb::sim::loadSimConfig(sim_config_path);
     sim_config.camera_enabled = false;
@@ -378,7 +404,12 @@ int main(int argc, char** argv) {
     ctl::FuzzyController controller(control.controller);
     const ctl::WallDistance walls(world);
 
-    std::vector<Target> targets = roomTargets(world, room_clearance);
+    std::vector<Target> targets = world.rooms.empty() ? openPoints(world, open_points, open_spacing)
+                                                      : roomTargets(world, room_clearance);
+    if (world.rooms.empty()) {
+      mb::logInfo(world.name, ": no room labels; ", targets.size(),
+                  " most open points as goals (--open-points)");
+    }
     if (only_room > 0) {
       std::erase_if(targets, [&](const Target& t) { return t.label != only_room; });
     }
@@ -395,7 +426,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < targets.size(); ++i) {
       if (!lengths[i]) {
         throw mb::InputError(world_path, "rooms",
-                             "room " + std::to_string(targets[i].label) +
+                             "goal " + std::to_string(targets[i].label) +
                                  " is unreachable from the start for the oracle");
       }
       targets[i].oracle = *lengths[i];
