@@ -1,6 +1,7 @@
 # marblebot-perception parameters (every key optional; these are the defaults).
 line_algorithm: split_and_merge   # or incremental (the seed's)
-lidar_noise_sigma: 0.01           # m, expected range noise: sets the fit tolerances
+lidar_noise_sigma: auto           # range noise σ for the fit tolerances: auto = estimated
+                                  # from each sweep (perception/scan_noise.h), or a fixed σ in m
 expected_beams: 200               # a SCAN with another count is dropped
 expected_width: 320               # a CAMERA frame of another size is dropped
 expected_height: 240
@@ -12,7 +13,7 @@ lines:
   min_length: 0.25                # m
 marbles:
   sphere_radius: 0.5              # m
-  lidar_min_points: 4
+  lidar_min_points: 5             # four noisy points cannot tell a far corner from an arc
   camera_min_inliers: 8
 fusion:
   gate: 0.8                       # m, association distance

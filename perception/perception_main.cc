@@ -283,12 +283,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--algorithm", algorithm, "line extraction: incremental or split_and_merge")
       ->check(CLI::IsMember({"incremental", "split_and_merge"}));
-  app.add_option("--lidar-noise", noise, "expected lidar range noise sigma, m (tolerances)");
+  app.add_option("--lidar-noise", noise,
+                 "fixed lidar range noise sigma, m (default: estimated from each sweep)");
   return marblebot::runMain("marblebot-perception", app, argc, argv, [&] {
     PipelineConfig config =
         config_path.empty() ? PipelineConfig{} : loadPipelineConfig(config_path);
     if (!algorithm.empty()) config.line_algorithm = *parseAlgorithm(algorithm);
-    if (noise >= 0) config.lines.noise_sigma = config.lidar.noise_sigma = noise;
+    if (noise >= 0) config.noise = NoiseConfig{.estimate = false, .fixed_sigma = noise};
     if (!world_path.empty()) {
       const World world = loadWorld(world_path);
       config.map.origin = world.grid.origin();

@@ -63,9 +63,11 @@ Pipeline::Pipeline(PipelineConfig config)
     : config_(config), camera_(config.camera), fusion_(config.fusion), map_(config.map) {}
 
 std::vector<Line> Pipeline::extractLines(const std::vector<Segment>& segments,
-                                         LineAlgorithm algorithm) const {
-  return algorithm == LineAlgorithm::kIncremental ? incrementalLines(segments, config_.lines)
-                                                  : splitAndMerge(segments, config_.lines);
+                                         LineAlgorithm algorithm, double noise_sigma) const {
+  LineConfig lines = config_.lines;
+  lines.noise_sigma = noise_sigma;
+  return algorithm == LineAlgorithm::kIncremental ? incrementalLines(segments, lines)
+                                                  : splitAndMerge(segments, lines);
 }
 
 ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose2D& robot) {
@@ -73,7 +75,10 @@ ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose
   const std::vector<ScanPoint> points = scanPoints(scan, robot);
   const std::vector<Segment> segments =
       splitSegments(points, scan.angle_increment, config_.segments);
-  result.marbles = detectLidarMarbles(segments, scan.mount, robot, config_.lidar);
+  result.noise_sigma = sweepNoiseSigma(config_.noise, segments);  // from this sweep
+  LidarMarbleConfig lidar = config_.lidar;
+  lidar.noise_sigma = result.noise_sigma;
+  result.marbles = detectLidarMarbles(segments, scan.mount, robot, lidar);
 
   // Marble arcs are no walls: lines and the map leave their beams out.
   std::vector<bool> on_marble(scan.ranges.size(), false);
@@ -85,7 +90,7 @@ ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose
     if (!on_marble[static_cast<std::size_t>(p.beam)]) wall_points.push_back(p);
   }
   const auto wall_segments = splitSegments(wall_points, scan.angle_increment, config_.segments);
-  result.lines = extractLines(wall_segments, config_.line_algorithm);
+  result.lines = extractLines(wall_segments, config_.line_algorithm, result.noise_sigma);
 
   std::vector<MarbleDetection> detections;
   for (const LidarMarble& m : result.marbles) {
@@ -141,10 +146,16 @@ PipelineConfig loadPipelineConfig(const std::string& path) {
   read(root, "expected_beams", &c.expected_beams, path, "");
   read(root, "expected_width", &c.expected_width, path, "");
   read(root, "expected_height", &c.expected_height, path, "");
-  double noise = c.lines.noise_sigma;
+  // "auto" (estimated from each sweep) or a fixed σ in metres.
+  std::string noise = "auto";
   read(root, "lidar_noise_sigma", &noise, path, "");
-  if (noise < 0) throw InputError(path, "lidar_noise_sigma", "must be >= 0");
-  c.lines.noise_sigma = c.lidar.noise_sigma = noise;
+  if (noise != "auto") {
+    double sigma = -1.0;
+    read(root, "lidar_noise_sigma", &sigma, path, "");
+    if (!(sigma >= 0)) throw InputError(path, "lidar_noise_sigma", "auto or a σ >= 0 m");
+    c.noise.estimate = false;
+    c.noise.fixed_sigma = c.lines.noise_sigma = c.lidar.noise_sigma = sigma;
+  }
   const YAML::Node lines = root["lines"];
   read(lines, "theta_max", &c.lines.theta_max, path, "lines.");
   read(lines, "theta_sigmas", &c.lines.theta_sigmas, path, "lines.");

@@ -14,6 +14,7 @@
 #include "perception/line_extraction.h"
 #include "perception/marble_fusion.h"
 #include "perception/occupancy_map.h"
+#include "perception/scan_noise.h"
 #include "perception/scan_points.h"
 
 namespace marblebot::perception {
@@ -23,6 +24,7 @@ enum class LineAlgorithm { kIncremental, kSplitAndMerge };
 struct PipelineConfig {
   LineAlgorithm line_algorithm = LineAlgorithm::kSplitAndMerge;
   SegmentConfig segments;
+  NoiseConfig noise;  // the σ the line and marble tolerances scale with
   LineConfig lines;
   LidarMarbleConfig lidar;
   CameraMarbleConfig camera;
@@ -52,6 +54,7 @@ std::optional<std::string> checkFrame(const CameraFrame& frame, int pixel_format
 struct ScanResult {
   std::vector<Line> lines;  // robot frame
   std::vector<LidarMarble> marbles;
+  double noise_sigma = 0.0;  // m, the σ the detectors used for this sweep
 };
 
 class Pipeline {
@@ -62,8 +65,8 @@ class Pipeline {
   std::vector<CameraMarble> processFrame(std::int64_t tick, const CameraFrame& frame,
                                          const Pose2D& robot);
   // Lines only (for the evaluation and the benchmark of each algorithm).
-  std::vector<Line> extractLines(const std::vector<Segment>& segments,
-                                 LineAlgorithm algorithm) const;
+  std::vector<Line> extractLines(const std::vector<Segment>& segments, LineAlgorithm algorithm,
+                                 double noise_sigma) const;
 
   MarbleFusion& fusion() { return fusion_; }
   const MarbleFusion& fusion() const { return fusion_; }

@@ -37,3 +37,7 @@ marblebot_executable(marblebot-goal-tour
 marblebot_executable(marblebot-run-picture
   SOURCES run_picture.cc
   DEPS marblebot_common marblebot::lcmtypes PkgConfig::OPENCV CLI11::CLI11)
+
+# perception: the evaluation against ground truth and the benchmark (they need the simulator).
+include(${CMAKE_CURRENT_SOURCE_DIR}/eval/perception_targets.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench/perception_targets.cmake)

@@ -2,3 +2,8 @@ marblebot_test(perception_unit_tests
   SOURCES scan_points_test.cc line_fit_test.cc lines_test.cc lidar_marbles_test.cc
           camera_marbles_test.cc fusion_test.cc occupancy_map_test.cc
   DEPS marblebot_perception PkgConfig::YAMLCPP)
+
+# The evaluation's scoring rules and ground truth, the σ estimate and the shipped config.
+marblebot_test(perception_eval_tests
+  SOURCES perception_scoring_test.cc perception_truth_test.cc scan_noise_test.cc
+  DEPS marblebot_perception_scoring PkgConfig::YAMLCPP)

@@ -1,8 +1,8 @@
-#include "perception/eval_truth.h"
+#include "tools/eval/perception_truth.h"
 
 #include <cmath>
 
-namespace marblebot::perception {
+namespace marblebot::perception::eval {
 
 Line wallLineNormalForm(const GridMap& grid, const WallLine& wall) {
   Line line;
@@ -26,12 +26,12 @@ std::optional<WallLine> wallLineOfHit(const GridMap& grid, const Vec2& hit, doub
   return WallLine{false, static_cast<long>(ky)};
 }
 
-bool matchesWall(const Line& world_line, const Line& wall, double max_dr, double max_dalpha) {
-  double dr = std::abs(world_line.r - wall.r);
-  double da = std::abs(angleDiff(world_line.alpha, wall.alpha));
+bool matchesWall(const Line& line, const Line& wall, double max_dr, double max_dalpha) {
+  const double dr = std::abs(line.r - wall.r);
+  const double da = std::abs(angleDiff(line.alpha, wall.alpha));
   // Near r = 0 the normal may flip: compare with the flipped form too.
-  const double dr_flip = std::abs(world_line.r + wall.r);
-  const double da_flip = std::abs(angleDiff(world_line.alpha, wall.alpha + M_PI));
+  const double dr_flip = std::abs(line.r + wall.r);
+  const double da_flip = std::abs(angleDiff(line.alpha, wall.alpha + M_PI));
   if (dr_flip < max_dr && da_flip < max_dalpha) return true;
   return dr < max_dr && da < max_dalpha;
 }
@@ -56,4 +56,21 @@ std::vector<Vec2> wallCorners(const GridMap& grid) {
   return corners;
 }
 
-}  // namespace marblebot::perception
+HitTruth classifyHits(const GridMap& grid, const std::vector<Vec2>& hits,
+                      const std::vector<TruthMarble>& marbles, double marble_tolerance) {
+  HitTruth truth;
+  for (const Vec2& hit : hits) {
+    bool on_marble = false;
+    for (const TruthMarble& m : marbles) {
+      if (std::abs((hit - m.centre).norm() - m.section_radius) < marble_tolerance) {
+        truth.marble_beams[m.id]++;
+        on_marble = true;
+      }
+    }
+    if (on_marble) continue;
+    if (auto wall = wallLineOfHit(grid, hit, 1e-3)) truth.wall_hits[*wall].push_back(hit);
+  }
+  return truth;
+}
+
+}  // namespace marblebot::perception::eval

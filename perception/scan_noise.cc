@@ -1,0 +1,49 @@
+#include "perception/scan_noise.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace marblebot::perception {
+namespace {
+
+// The point in the sensor frame (the range is measured from the sensor, not the robot).
+Vec2 inSensorFrame(const ScanPoint& p) {
+  return p.range * Vec2(std::cos(p.angle), std::sin(p.angle));
+}
+
+}  // namespace
+
+NoiseEstimate estimateRangeNoise(const std::vector<Segment>& segments) {
+  std::vector<double> residuals;
+  for (const Segment& segment : segments) {
+    for (std::size_t i = 1; i + 1 < segment.size(); ++i) {
+      const Vec2 a = inSensorFrame(segment[i - 1]), b = inSensorFrame(segment[i + 1]);
+      const Vec2 chord = b - a;
+      if (chord.norm() < 1e-9) continue;
+      const Vec2 normal = Vec2(-chord.y(), chord.x()).normalized();
+      const Vec2 ray(std::cos(segment[i].angle), std::sin(segment[i].angle));
+      const double cos_incidence = normal.dot(ray);
+      if (std::abs(cos_incidence) < 0.5) continue;
+      // The ray t · ray meets the chord where normal · (t · ray − a) = 0.
+      const double t = normal.dot(a) / cos_incidence;
+      residuals.push_back(std::abs(segment[i].range - t));
+    }
+  }
+  NoiseEstimate estimate;
+  estimate.samples = static_cast<int>(residuals.size());
+  if (residuals.empty()) return estimate;
+  auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+  std::nth_element(residuals.begin(), middle, residuals.end());
+  // median |N(0, s²)| = 0.6745 s, and s² = 1.5 σ² for the residual above.
+  estimate.sigma = *middle / (0.6745 * std::sqrt(1.5));
+  return estimate;
+}
+
+double sweepNoiseSigma(const NoiseConfig& config, const std::vector<Segment>& segments) {
+  if (!config.estimate) return config.fixed_sigma;
+  const NoiseEstimate estimate = estimateRangeNoise(segments);
+  if (estimate.samples < config.min_samples) return config.fixed_sigma;
+  return std::max(config.min_sigma, estimate.sigma);
+}
+
+}  // namespace marblebot::perception
