@@ -170,7 +170,7 @@ std::vector<CameraMarble> CameraMarbleDetector::detect(const CameraFrame& frame,
       const bool duplicate =
           std::any_of(accepted_centres.begin(), accepted_centres.end(),
                       [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; });
-      if (!supported || !on_floor || duplicate ||
+      if (!supported || !on_floor || duplicate || distance > config_.max_distance ||
           coverage(mask, u, v, radius_px) < config_.min_coverage) {
         continue;  // its inliers stay used: they cannot seed a better cone
       }

@@ -43,7 +43,9 @@ struct CameraMarbleConfig {
   double min_support = 0.18;  // inliers / expected outline pixels
   double min_coverage = 0.1;  // blue fraction of the fitted disc in the image (walls may hide most)
   double height_tolerance = 0.06;  // m, + 4 % of the distance
-  double max_distance = 30.0;      // m
+  // m: with the outline known to about half a pixel, the range error is about
+  // distance / (2 fx R / distance) ≈ distance / 277 of it at fx = 277 px: 5 % at 14 m.
+  double max_distance = 12.0;
   int max_per_blob = 6;
 };
 

@@ -133,6 +133,33 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   return c;
 }
 
+// A marble stops every beam that crosses it. A beam outside the window whose ray passes
+// well inside the fitted circle but returns from behind it saw through the "marble": a
+// wall corner fitted by a circle does this (its walls recede faster than a circle's
+// flanks), so do flat walls bent by noise. Grazing rays (within `margin` of the edge)
+// are not judged: the fitted centre is only known to a few centimetres.
+bool seenThrough(const std::vector<Segment>& segments, std::size_t segment, std::size_t begin,
+                 std::size_t end, const Vec2& centre, const Vec2& sensor,
+                 const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const double margin = 0.5 * config.look_through_base + config.noise_sigma;
+  const double tolerance = config.look_through_base + 3.0 * config.noise_sigma;
+  const Vec2 oc = centre - sensor;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    for (std::size_t i = 0; i < segments[s].size(); ++i) {
+      if (s == segment && i >= begin && i < end) continue;
+      const ScanPoint& p = segments[s][i];
+      const Vec2 ray(std::cos(p.angle), std::sin(p.angle));
+      const double along = oc.dot(ray);
+      const double perp2 = oc.squaredNorm() - along * along;
+      if (along <= 0.0 || perp2 > (section - margin) * (section - margin)) continue;
+      const double entry = along - std::sqrt(section * section - perp2);
+      if (p.range > entry + tolerance) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
@@ -173,7 +200,8 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
         const auto kasa = sums.fit(i, e);
         if (!kasa || std::abs(kasa->radius - section) > kasa_tolerance) continue;
         const auto window = std::span<const Vec2>(points).subspan(i, e - i);
-        if (auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa)) {
+        auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa);
+        if (c && !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, config)) {
           c->segment = s;
           c->begin = i;
           c->end = e;

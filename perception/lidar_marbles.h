@@ -10,7 +10,9 @@
 //  - a circle explains the points better than two straight lines meeting at a corner
 //    (rejects convex wall corners, door jambs and the obstacle's edges), and
 //  - a circle explains the points clearly better than a straight line, and
-//  - the arc spans enough angle around the centre (a flat piece of wall is no arc).
+//  - the arc spans enough angle around the centre (a flat piece of wall is no arc), and
+//  - no other beam of the sweep sees through the circle (crosses it well inside its edge
+//    and returns from behind it), which rejects wall corners the tests above let pass.
 // Windows are grown from each start to the longest that passes, then the best
 // non-overlapping windows win. A marble touching a wall is found because the window that
 // covers just the arc passes, whatever the wall beside it does.
@@ -34,8 +36,10 @@ struct LidarMarbleConfig {
   double min_span = 0.8;           // rad (46°), arc angle around the centre
   double max_line_ratio = 0.6;     // circle RMS must be below this fraction of a line fit's
   double min_line_sigmas = 1.5;    // ... and a line must miss the points by this many σ (RMS)
-  int min_points = 5;              // four noisy points cannot tell a far corner from an arc
-  double max_range = 10.0;         // m, from the sensor
+  double look_through_base =
+      0.02;  // m: look-through depth (+ 3σ); rays within half of it + σ of the edge are not judged
+  int min_points = 5;       // four noisy points cannot tell a far corner from an arc
+  double max_range = 10.0;  // m, from the sensor
 
   double sectionRadius() const;
   double allowedRms() const { return rms_base + 1.5 * noise_sigma; }

@@ -207,7 +207,13 @@ void scoreCameraAt(const std::vector<sim::SceneMarble>& marbles, const PoseData&
       ++counts->cam_found;
       counts->cam_range_error.push_back(std::abs(found[d].distance - distances[t]) / distances[t]);
     } else if (diagnose) {
-      std::cerr << "camera miss: dist " << distances[t] << " pixels " << pixels << "\n";
+      double nearest = INFINITY, nearest_distance = NAN;
+      for (const auto& f : found)
+        if ((f.world - marbles[t].position).norm() < nearest)
+          nearest = (f.world - marbles[t].position).norm(), nearest_distance = f.distance;
+      std::cerr << "camera miss: dist " << distances[t] << " pixels " << pixels
+                << " nearest detection " << nearest << " m away, at distance " << nearest_distance
+                << "\n";
     }
   }
   for (std::size_t d = 0; d < found.size(); ++d) {
