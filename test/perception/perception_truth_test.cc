@@ -105,8 +105,8 @@ TEST(PerceptionTruth, ClassifyHitsOnMarblesAndWalls) {
 TEST(PerceptionTruth, AHitOnAMarbleAgainstAWallCountsForTheMarbleOnly) {
   const GridMap g = testGrid();
   // A marble touching the wall x = −0.5: the contact point lies on both.
-  const std::vector<TruthMarble> marbles{{1, Vec2(-0.2, 0.0), 0.3}};
-  const HitTruth t = classifyHits(g, {Vec2(-0.5, 0.0)}, marbles);
+  const std::vector<TruthMarble> marbles{{1, Vec2(-0.2, 0.1), 0.3}};
+  const HitTruth t = classifyHits(g, {Vec2(-0.5, 0.1)}, marbles);
   EXPECT_EQ(t.marble_beams.at(1), 1);
   EXPECT_TRUE(t.wall_hits.empty());
 }
