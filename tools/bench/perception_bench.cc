@@ -1,7 +1,7 @@
 // marblebot-bench-perception: Google Benchmark of the perception algorithms on sensor data
 // rendered by the simulator's sensor code in the project's bigworld (σ = 0.01 m lidar
-// noise): each line algorithm per 200-beam scan, lidar marble detection per scan, camera
-// marble detection per 320 × 240 frame. A fixed set of 64 poses, cycled.
+// noise): the σ estimate and each line algorithm per 200-beam scan, lidar marble detection per
+// scan, camera marble detection per 320 × 240 frame. A fixed set of 64 poses, cycled.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -10,6 +10,7 @@
 #include "perception/incremental_lines.h"
 #include "perception/lidar_marbles.h"
 #include "perception/pipeline.h"
+#include "perception/scan_noise.h"
 #include "perception/split_and_merge.h"
 #include "sim/camera.h"
 #include "sim/lidar.h"
@@ -107,6 +108,16 @@ void BM_SplitAndMerge(benchmark::State& state) {
   runLines(state, [](const auto& s, const auto& c) { return splitAndMerge(s, c); });
 }
 
+void BM_NoiseEstimate(benchmark::State& state) {
+  const Data& d = data();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto estimate = estimateRangeNoise(d.segments[i++ % d.segments.size()]);
+    benchmark::DoNotOptimize(estimate);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_LidarMarbles(benchmark::State& state) {
   const Data& d = data();
   LidarMarbleConfig config;
@@ -156,6 +167,7 @@ void BM_FullScanPipeline(benchmark::State& state) {
 BENCHMARK(BM_Preprocess);
 BENCHMARK(BM_IncrementalLines);
 BENCHMARK(BM_SplitAndMerge);
+BENCHMARK(BM_NoiseEstimate);
 BENCHMARK(BM_LidarMarbles);
 BENCHMARK(BM_CameraMarbles)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullScanPipeline)->Unit(benchmark::kMicrosecond);
