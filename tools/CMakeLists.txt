@@ -40,3 +40,7 @@ marblebot_executable(marblebot-run-picture
 
 # In-process experiments (tools/experiments/).
 add_subdirectory(experiments)
+
+# perception: the evaluation against ground truth and the benchmark (they need the simulator).
+include(${CMAKE_CURRENT_SOURCE_DIR}/eval/perception_targets.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench/perception_targets.cmake)

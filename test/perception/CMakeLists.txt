@@ -3,3 +3,8 @@ marblebot_test(perception_unit_tests
           camera_marbles_test.cc fusion_test.cc occupancy_map_test.cc pipeline_test.cc
           sensor_pairing_test.cc circle_fit_test.cc
   DEPS marblebot_perception PkgConfig::YAMLCPP)
+
+# The evaluation's scoring rules and ground truth, the σ estimate and the shipped config.
+marblebot_test(perception_eval_tests
+  SOURCES perception_scoring_test.cc perception_truth_test.cc scan_noise_test.cc
+  DEPS marblebot_perception_scoring PkgConfig::YAMLCPP)
