@@ -38,8 +38,8 @@ std::string unavailableMessage(const std::string& url) {
 
 std::string withReceiveBuffer(const std::string& url) {
   if (url.rfind("udpm://", 0) != 0 || url.find("recv_buf_size") != std::string::npos) return url;
-  return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=" +
-         std::to_string(kReceiveBufferBytes);
+  return url + (url.find('?') == std::string::npos ? "?" : "&") +
+         "recv_buf_size=" + std::to_string(kReceiveBufferBytes);
 }
 
 LcmNode::LcmNode(std::string name, const std::string& url)
@@ -51,13 +51,21 @@ LcmNode::LcmNode(std::string name, const std::string& url)
 
 LcmNode::~LcmNode() = default;
 
-void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string&,
-                         RawHandler* handler) {
-  (*handler)(buffer);
+// liblcm is C: an exception unwinding through lcm_handle() is undefined behaviour and
+// would leave its dispatch state half done. Every handler's exception stops here.
+void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+                         Subscription* subscription) {
+  try {
+    subscription->handler(buffer);
+  } catch (const std::exception& e) {
+    subscription->node->noteHandlerError(channel, e.what());
+  } catch (...) {
+    subscription->node->noteHandlerError(channel, "unknown exception");
+  }
 }
 
 void LcmNode::subscribeRaw(const std::string& channel, RawHandler handler) {
-  handlers_.push_back(std::make_unique<RawHandler>(std::move(handler)));
+  handlers_.push_back(std::make_unique<Subscription>(Subscription{this, std::move(handler)}));
   lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
 }
 
@@ -67,10 +75,12 @@ void LcmNode::requestStop() { g_stop.store(true); }
 void LcmNode::noteDecodeError(const std::string& channel) {
   ++counters_.decode_errors;
   // The first few are worth a line each; after that the HEARTBEAT count tells the story.
-  if (counters_.decode_errors <= 3) {
-    logWarn("channel ", channel, ": message does not decode, dropped (", counters_.decode_errors,
-            " so far)");
-  }
+  decode_log_.warn("channel ", channel, ": message does not decode, dropped");
+}
+
+void LcmNode::noteHandlerError(const std::string& channel, const char* what) {
+  ++counters_.dropped;
+  handler_log_.warn("channel ", channel, ": handler failed (", what, "), message dropped");
 }
 
 void LcmNode::publishHeartbeat() {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/log_limit.h"
+
 namespace marblebot {
 
 // LCM could not be opened; what() says why and how to fix it.
@@ -47,7 +49,9 @@ class LcmNode {
   lcm::LCM& lcm() { return *lcm_; }
 
   // Calls `handler` with every message on `channel` that decodes as Msg; a message that
-  // does not decode is counted as a decode error and dropped.
+  // does not decode is counted as a decode error and dropped. A handler that throws has
+  // its message counted as dropped (the first few logged): an exception must not unwind
+  // through liblcm's C dispatch, and one bad message must not stop the node.
   template <class Msg>
   void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
     auto raw = [this, channel, handler = std::move(handler)](const lcm::ReceiveBuffer* buffer) {
@@ -61,7 +65,8 @@ class LcmNode {
     };
     subscribeRaw(channel, std::move(raw));
   }
-  // Raw bytes of every message on `channel` (no decoding, no counting).
+  // Raw bytes of every message on `channel` (no decoding, no counting; a handler that
+  // throws is caught and counted as dropped, as above).
   void subscribeRaw(const std::string& channel,
                     std::function<void(const lcm::ReceiveBuffer*)> handler);
 
@@ -92,18 +97,25 @@ class LcmNode {
 
  private:
   void noteDecodeError(const std::string& channel);
+  void noteHandlerError(const std::string& channel, const char* what);
   void heartbeatIfDue();
 
   // LCM 1.3.1 takes only plain function pointers: each handler lives here and a static
   // trampoline calls it.
   using RawHandler = std::function<void(const lcm::ReceiveBuffer*)>;
+  struct Subscription {
+    LcmNode* node;
+    RawHandler handler;
+  };
   static void trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
-                         RawHandler* handler);
+                         Subscription* subscription);
 
   std::string name_;
   std::unique_ptr<lcm::LCM> lcm_;
-  std::vector<std::unique_ptr<RawHandler>> handlers_;
+  std::vector<std::unique_ptr<Subscription>> handlers_;
   NodeCounters counters_;
+  LogLimit decode_log_{3};
+  LogLimit handler_log_{3};
   std::int64_t sim_utime_ = 0;
   std::int64_t last_tick_ = -1;
   std::string state_ = "running";

@@ -99,6 +99,7 @@ MarbleSpec readMarbles(const YAML::Node& node, const std::string& file) {
   MarbleSpec spec;
   if (!node) return spec;
   if (!node.IsMap()) throw InputError(file, "marbles", "expected a mapping");
+  rejectUnknownKeys(node, {"count", "radius", "colour", "spawn_weights"}, file, "marbles.");
   if (node["count"]) {
     spec.count = readInt(node["count"], file, "marbles.count");
     if (spec.count < 0) {
@@ -170,6 +171,14 @@ void validate(World& world, const std::string& file) {
 World loadYamlWorld(const std::string& path) {
   const YAML::Node root = parseYamlFile(path);
   const fs::path dir = fs::path(path).parent_path();
+  // map_server's keys and our extensions (DESIGN.md "Worlds"); anything else is a typo.
+  rejectUnknownKeys(root,
+                    {"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate",
+                     "mode", "rooms", "wall_height", "robot", "marbles"},
+                    path, "");
+  if (root["mode"] && root["mode"].Scalar() != "trinary") {
+    throw InputError(path, "mode", "only map_server's trinary mode is supported");
+  }
 
   if (!root["image"]) throw InputError(path, "image", "missing");
   const fs::path image = dir / readString(root["image"], path, "image");
@@ -220,6 +229,7 @@ World loadYamlWorld(const std::string& path) {
   }
   if (const auto robot = root["robot"]) {
     if (!robot.IsMap()) throw InputError(path, "robot", "expected a mapping");
+    rejectUnknownKeys(robot, {"start"}, path, "robot.");
     if (robot["start"]) {
       const auto start = readNumbers(robot["start"], path, "robot.start", 3);
       world.robot_start = {start[0], start[1], wrapAngle(start[2])};

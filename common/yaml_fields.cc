@@ -65,7 +65,7 @@ void rejectUnknownKeys(const YAML::Node& node, const std::set<std::string>& know
                        const std::string& file, const std::string& prefix) {
   for (const auto& entry : node) {
     const std::string key = entry.first.Scalar();
-    if (!known.contains(key)) throw InputError(file, prefix + key, "unknown field");
+    if (!known.contains(key)) throw InputError(file, prefix + key, "unknown key");
   }
 }
 

@@ -20,7 +20,9 @@ std::vector<double> readNumbers(const YAML::Node& node, const std::string& file,
 // A non-empty scalar, e.g. a file name.
 std::string readString(const YAML::Node& node, const std::string& file, const std::string& field);
 
-// Typos in a hand-written file should fail loudly, not be ignored.
+// Typos in a hand-written file should fail loudly, not be ignored: InputError(file,
+// prefix + key, "unknown key") for the first key not in `known` (the rule of
+// common/config_file.h, which readers use through ConfigMap::finish).
 void rejectUnknownKeys(const YAML::Node& node, const std::set<std::string>& known,
                        const std::string& file, const std::string& prefix);
 

@@ -23,7 +23,8 @@ struct ControlConfig {
   Channels channels;
 };
 
-// The engine shipped in the source tree (control/obstacle_goal.fll).
+// The shipped engine, control/obstacle_goal.fll, found by the data-file rule of
+// common/data_path.h (beside the executable or under its install prefix).
 std::string defaultEnginePath();
 
 // Defaults, then the YAML file's fields over them. A relative `engine` is resolved

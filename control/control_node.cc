@@ -10,6 +10,7 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/log_limit.h"
 #include "common/scan_message.h"
 #include "control/control_config.h"
 #include "control/control_loop.h"
@@ -55,7 +56,7 @@ class ControlNode {
  private:
   void drop(const std::string& channel, const char* why) {
     node_.countDropped();
-    if (++drops_logged_ <= 20) mb::logWarn("dropped a message on ", channel, ": ", why);
+    drop_log_.warn("dropped a message on ", channel, ": ", why);
   }
 
   void onScan(const mb::laser_scan_t& m) {
@@ -106,7 +107,7 @@ class ControlNode {
   ctl::ControlLoop loop_;
   mb::LcmNode node_;
   ctl::Mode last_mode_ = ctl::Mode::kNoGoal;
-  int drops_logged_ = 0;
+  mb::LogLimit drop_log_{20};
 };
 
 }  // namespace

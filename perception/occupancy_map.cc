@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "common/grid_traversal.h"
+
 namespace marblebot::perception {
 
 OccupancyMap::OccupancyMap(OccupancyConfig config)
@@ -36,26 +38,13 @@ void OccupancyMap::update(int col, int row, double delta) {
 void OccupancyMap::traceBeam(const Vec2& from, const Vec2& to, bool hit) {
   const Vec2 a = (from - config_.origin) / config_.resolution;
   const Vec2 b = (to - config_.origin) / config_.resolution;
-  int col = static_cast<int>(std::floor(a.x())), row = static_cast<int>(std::floor(a.y()));
   const int end_col = static_cast<int>(std::floor(b.x()));
   const int end_row = static_cast<int>(std::floor(b.y()));
-  const Vec2 d = b - a;
-  const int step_c = d.x() > 0 ? 1 : -1, step_r = d.y() > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double delta_c = d.x() != 0 ? std::abs(1.0 / d.x()) : inf;
-  const double delta_r = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
-  double t_c = d.x() != 0 ? ((step_c > 0 ? col + 1 - a.x() : a.x() - col) * delta_c) : inf;
-  double t_r = d.y() != 0 ? ((step_r > 0 ? row + 1 - a.y() : a.y() - row) * delta_r) : inf;
-  const int max_steps = std::abs(end_col - col) + std::abs(end_row - row) + 2;
-  for (int i = 0; i < max_steps && !(col == end_col && row == end_row); ++i) {
-    update(col, row, config_.miss);
-    if (t_c < t_r) {
-      col += step_c;
-      t_c += delta_c;
-    } else {
-      row += step_r;
-      t_r += delta_r;
-    }
+  GridRay ray(a, b - a, 1.0);
+  const int max_steps = std::abs(end_col - ray.col()) + std::abs(end_row - ray.row()) + 2;
+  for (int i = 0; i < max_steps && !(ray.col() == end_col && ray.row() == end_row); ++i) {
+    update(ray.col(), ray.row(), config_.miss);
+    ray.step();
   }
   update(end_col, end_row, hit ? config_.hit : config_.miss);
 }

@@ -72,9 +72,7 @@ class PerceptionNode {
   // Bad input is counted and dropped; the first of each kind and every 100th are logged.
   void drop(const std::string& channel, const std::string& why) {
     node_.countDropped();
-    if (drops_[channel]++ % 100 == 0) {
-      logWarn("dropped ", channel, " (", drops_[channel], " so far): ", why);
-    }
+    drops_.try_emplace(channel, 1, 100).first->second.warn("dropped ", channel, ": ", why);
   }
 
   void onPose(const pose2d_t& m) {
@@ -257,7 +255,7 @@ class PerceptionNode {
   std::map<std::int64_t, Pose2D> poses_;
   std::deque<PendingScan> scans_;
   std::deque<image_t> frames_;
-  std::map<std::string, std::int64_t> drops_;
+  std::map<std::string, LogLimit> drops_;  // the first of each channel and every 100th
   std::int64_t last_tick_ = -1;
   std::int64_t last_map_utime_ = -1;
 };

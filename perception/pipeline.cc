@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/config_file.h"
 #include "common/input_error.h"
 #include "perception/incremental_lines.h"
 #include "perception/split_and_merge.h"
@@ -108,69 +109,51 @@ std::vector<CameraMarble> Pipeline::processFrame(std::int64_t tick, const Camera
   return marbles;
 }
 
-namespace {
-
-template <class T>
-void read(const YAML::Node& node, const char* key, T* value, const std::string& file,
-          const std::string& prefix) {
-  if (!node || !node[key]) return;
-  try {
-    *value = node[key].as<T>();
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, prefix + key, "not a valid value");
-  }
-}
-
-}  // namespace
-
+// Every key optional; an unknown key or a bad value is an InputError naming the file and
+// the key (the one rule of common/config_file.h).
 PipelineConfig loadPipelineConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot read the file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("not YAML: ") + e.what());
-  }
+  ConfigMap root = ConfigMap::load(path);
   PipelineConfig c;
   std::string algorithm = algorithmName(c.line_algorithm);
-  read(root, "line_algorithm", &algorithm, path, "");
+  root.read("line_algorithm", &algorithm);
   const auto parsed = parseAlgorithm(algorithm);
   if (!parsed) throw InputError(path, "line_algorithm", "incremental or split_and_merge");
   c.line_algorithm = *parsed;
-  read(root, "expected_beams", &c.expected_beams, path, "");
-  read(root, "expected_width", &c.expected_width, path, "");
-  read(root, "expected_height", &c.expected_height, path, "");
+  root.read("expected_beams", &c.expected_beams);
+  root.read("expected_width", &c.expected_width);
+  root.read("expected_height", &c.expected_height);
   double noise = c.lines.noise_sigma;
-  read(root, "lidar_noise_sigma", &noise, path, "");
+  root.read("lidar_noise_sigma", &noise);
   if (noise < 0) throw InputError(path, "lidar_noise_sigma", "must be >= 0");
   c.lines.noise_sigma = c.lidar.noise_sigma = noise;
-  const YAML::Node lines = root["lines"];
-  read(lines, "theta_max", &c.lines.theta_max, path, "lines.");
-  read(lines, "theta_sigmas", &c.lines.theta_sigmas, path, "lines.");
-  read(lines, "distance_base", &c.lines.distance_base, path, "lines.");
-  read(lines, "min_points", &c.lines.min_points, path, "lines.");
-  read(lines, "min_length", &c.lines.min_length, path, "lines.");
-  const YAML::Node marbles = root["marbles"];
-  read(marbles, "sphere_radius", &c.lidar.sphere_radius, path, "marbles.");
+  ConfigMap lines = root.section("lines");
+  lines.read("theta_max", &c.lines.theta_max);
+  lines.read("theta_sigmas", &c.lines.theta_sigmas);
+  lines.read("distance_base", &c.lines.distance_base);
+  lines.read("min_points", &c.lines.min_points);
+  lines.read("min_length", &c.lines.min_length);
+  lines.finish();
+  ConfigMap marbles = root.section("marbles");
+  marbles.read("sphere_radius", &c.lidar.sphere_radius);
   c.camera.sphere_radius = c.lidar.sphere_radius;
-  read(marbles, "lidar_min_points", &c.lidar.min_points, path, "marbles.");
-  read(marbles, "camera_min_inliers", &c.camera.min_inliers, path, "marbles.");
-  const YAML::Node fusion = root["fusion"];
-  read(fusion, "gate", &c.fusion.gate, path, "fusion.");
-  read(fusion, "confirm_hits", &c.fusion.confirm_hits, path, "fusion.");
-  read(fusion, "drop_misses", &c.fusion.drop_misses, path, "fusion.");
-  const YAML::Node map = root["map"];
-  read(map, "resolution", &c.map.resolution, path, "map.");
-  read(map, "width", &c.map.width, path, "map.");
-  read(map, "height", &c.map.height, path, "map.");
-  if (map && map["origin"]) {
-    try {
-      c.map.origin = Vec2(map["origin"][0].as<double>(), map["origin"][1].as<double>());
-    } catch (const YAML::Exception&) {
-      throw InputError(path, "map.origin", "expected [x, y]");
-    }
+  marbles.read("lidar_min_points", &c.lidar.min_points);
+  marbles.read("camera_min_inliers", &c.camera.min_inliers);
+  marbles.finish();
+  ConfigMap fusion = root.section("fusion");
+  fusion.read("gate", &c.fusion.gate);
+  fusion.read("confirm_hits", &c.fusion.confirm_hits);
+  fusion.read("drop_misses", &c.fusion.drop_misses);
+  fusion.finish();
+  ConfigMap map = root.section("map");
+  map.read("resolution", &c.map.resolution);
+  map.read("width", &c.map.width);
+  map.read("height", &c.map.height);
+  if (map.has("origin")) {
+    const std::vector<double> origin = map.numbers("origin", 2);
+    c.map.origin = Vec2(origin[0], origin[1]);
   }
+  map.finish();
+  root.finish();
   if (!(c.map.resolution > 0) || c.map.width <= 0 || c.map.height <= 0 ||
       static_cast<double>(c.map.width) * c.map.height > 5e7) {
     throw InputError(path, "map", "resolution must be > 0 and width × height in 1..5e7 cells");

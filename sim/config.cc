@@ -1,13 +1,11 @@
 #include "sim/config.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <variant>
 
+#include "common/config_file.h"
 #include "common/input_error.h"
 
 namespace marblebot::sim {
@@ -95,29 +93,6 @@ std::map<std::string, Section> sections(SimConfig& c) {
   };
 }
 
-void readField(const YAML::Node& node, const FieldRef& ref, const std::string& file,
-               const std::string& field) {
-  if (!node.IsScalar()) throw InputError(file, field, "expected a scalar value");
-  const std::string text = node.Scalar();
-  try {
-    if (auto* b = std::get_if<bool*>(&ref)) {
-      **b = node.as<bool>();
-    } else if (auto* i = std::get_if<int*>(&ref)) {
-      const double v = node.as<double>();
-      if (v != std::floor(v) || std::fabs(v) > 1e9) {
-        throw InputError(file, field, "expected an integer, got '" + text + "'");
-      }
-      **i = static_cast<int>(v);
-    } else {
-      const double v = node.as<double>();
-      if (!std::isfinite(v)) throw InputError(file, field, "expected a finite number");
-      *std::get<double*>(ref) = v;
-    }
-  } catch (const YAML::Exception&) {
-    throw InputError(file, field, "wrong type: '" + text + "'");
-  }
-}
-
 void require(bool ok, const std::string& source, const std::string& field,
              const std::string& message) {
   if (!ok) throw InputError(source, field, message);
@@ -197,34 +172,26 @@ void validateSimConfig(const SimConfig& c, const std::string& s) {
   require(c.marbles.start_keepout >= 0, s, "marbles.start_keepout", "must be >= 0");
 }
 
+void validateLockstepConfig(const SimConfig& c, const std::string& s) {
+  require(c.lidar_enabled, s, "lidar.enabled",
+          "lockstep needs a SCAN every tick (its peers answer SCAN ticks): must be true");
+  const int every = c.lidarEveryTicks();
+  require(every == 1, s, "lidar.rate_hz",
+          "lockstep needs a SCAN every tick (its peers answer SCAN ticks): the lidar fires every " +
+              std::to_string(every) + " ticks; must be at least 1 / timing.tick_period");
+}
+
 SimConfig loadSimConfig(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path, "", "file does not exist");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "yaml",
-                     "parse error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("cannot read: ") + e.what());
-  }
+  ConfigMap root = ConfigMap::load(path);
   SimConfig config;
-  if (root.IsNull()) return config;  // an empty file: all defaults
-  if (!root.IsMap()) throw InputError(path, "", "expected a YAML mapping at the top level");
-  auto known = sections(config);
-  for (const auto& entry : root) {
-    const std::string name = entry.first.Scalar();
-    const auto section = known.find(name);
-    if (section == known.end()) throw InputError(path, name, "unknown section");
-    if (entry.second.IsNull()) continue;
-    if (!entry.second.IsMap()) throw InputError(path, name, "expected a mapping");
-    for (const auto& field : entry.second) {
-      const std::string key = field.first.Scalar();
-      const auto ref = section->second.find(key);
-      if (ref == section->second.end()) throw InputError(path, name + "." + key, "unknown key");
-      readField(field.second, ref->second, path, name + "." + key);
+  for (const auto& [name, fields] : sections(config)) {
+    ConfigMap section = root.section(name);
+    for (const auto& [key, ref] : fields) {
+      std::visit([&, &k = key](auto* field) { section.read(k, field); }, ref);
     }
+    section.finish();
   }
+  root.finish();
   validateSimConfig(config, path);
   return config;
 }

@@ -103,5 +103,10 @@ struct SimConfig {
 SimConfig loadSimConfig(const std::string& path);
 // Checks the cross-field constraints (step divides the tick, positive sizes, ...).
 void validateSimConfig(const SimConfig& config, const std::string& source);
+// Lockstep needs a SCAN every tick: its peers (control, the smoke drive) answer tick k
+// when SCAN k arrives, so a tick without one would wait out the wall-clock timeout and
+// the run would depend on the machine's speed. Throws InputError(source, "lidar.enabled"
+// or "lidar.rate_hz", ...) otherwise (docs/sim.md "Time, ticks and modes").
+void validateLockstepConfig(const SimConfig& config, const std::string& source);
 
 }  // namespace marblebot::sim

@@ -7,6 +7,7 @@ set(MARBLEBOT_SIM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/drive.cc
   ${CMAKE_CURRENT_LIST_DIR}/drive_script.cc
   ${CMAKE_CURRENT_LIST_DIR}/odometry.cc
+  ${CMAKE_CURRENT_LIST_DIR}/lockstep_gate.cc
   ${CMAKE_CURRENT_LIST_DIR}/physics.cc
   ${CMAKE_CURRENT_LIST_DIR}/simulator.cc)
 set(MARBLEBOT_SIM_DEPS marblebot_common PkgConfig::ODE PkgConfig::YAMLCPP)
@@ -21,9 +22,11 @@ marblebot_library(marblebot_sim SOURCES ${MARBLEBOT_SIM_SOURCES} DEPS ${MARBLEBO
 
 if(TARGET marblebot_sim_sensors)
   marblebot_executable(marblebot-sim
-    SOURCES ${CMAKE_CURRENT_LIST_DIR}/sim_node.cc ${CMAKE_CURRENT_LIST_DIR}/bench.cc
-            ${CMAKE_CURRENT_LIST_DIR}/messages.cc
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/sim_node.cc ${CMAKE_CURRENT_LIST_DIR}/messages.cc
     DEPS marblebot_sim marblebot_lcm_node nlohmann_json::nlohmann_json CLI11::CLI11)
-  target_compile_definitions(marblebot-sim PRIVATE MARBLEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                                   MARBLEBOT_SHARED_DIR="${MARBLEBOT_SHARED_DIR}")
+  install(TARGETS marblebot-sim RUNTIME DESTINATION bin)
+  install(FILES ${CMAKE_CURRENT_LIST_DIR}/sim.yaml DESTINATION share/marblebot/sim)
+  # The default world of an installed marblebot-sim (common/data_path.h).
+  install(DIRECTORY ${CMAKE_SOURCE_DIR}/worlds/ DESTINATION share/marblebot/worlds
+          PATTERN src EXCLUDE)
 endif()

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "common/rng.h"
 #include "sim/ray_casting.h"
 
 namespace marblebot::sim {
@@ -77,8 +78,9 @@ void castScan(const Scene& scene, const Pose2D& robot, const LidarConfig& config
     if (section > 0.0) castMarble(marble.position, section, origin, sensor.theta, config, &nearest);
   }
 
+  // The project's own normal draw (common/rng.h), not std::normal_distribution, whose
+  // numbers differ between standard libraries: same seed => same scan everywhere.
   const bool noisy = noise != nullptr && config.noise_sigma > 0.0;
-  std::normal_distribution<double> gauss(0.0, noisy ? config.noise_sigma : 1.0);
   const double increment = beams > 1 ? config.angleIncrement() : 0.0;
   for (int i = 0; i < beams; ++i) {
     double range = nearest[i];
@@ -92,7 +94,9 @@ void castScan(const Scene& scene, const Pose2D& robot, const LidarConfig& config
     }
     if (!(range <= config.range_max)) continue;  // no return: stays +infinity
     range = std::max(range, config.range_min);
-    if (noisy) range = std::clamp(range + gauss(*noise), config.range_min, config.range_max);
+    if (noisy)
+      range = std::clamp(range + config.noise_sigma * standardNormal(*noise), config.range_min,
+                         config.range_max);
     (*ranges)[i] = static_cast<float>(range);
   }
 }

@@ -8,23 +8,10 @@
 
 #include "common/geometry.h"
 #include "common/laser_scan.h"
+#include "sim/lidar_config.h"
 #include "sim/scene.h"
 
 namespace marblebot::sim {
-
-struct LidarConfig {
-  int beams = 200;
-  double angle_min = -2.26889;  // rad
-  double angle_max = 2.268899;  // rad
-  double range_min = 0.08;      // m
-  double range_max = 10.0;      // m
-  double mount_x = 0.2;         // m ahead of the robot centre
-  double mount_height = 0.4;    // m above the floor
-  double noise_sigma = 0.01;    // m, Gaussian; 0 = exact
-  double rate_hz = 10.0;
-
-  double angleIncrement() const { return (angle_max - angle_min) / (beams - 1); }
-};
 
 // A LaserScan of this lidar's geometry carrying `ranges` (utime and tick left 0).
 LaserScan makeLaserScan(const LidarConfig& config, std::vector<float> ranges);

@@ -8,7 +8,8 @@
 #include <string>
 
 #include "common/clearance.h"
-#include "sim/rng.h"
+#include "common/rng.h"
+#include "common/wall_distance.h"
 
 namespace marblebot::sim {
 namespace {
@@ -63,24 +64,6 @@ std::size_t choosePool(const std::vector<Pool>& pools, std::mt19937_64& rng) {
 }
 
 }  // namespace
-
-double distanceToObstacle(const GridMap& grid, const Vec2& p, double max_distance) {
-  const double res = grid.resolution();
-  const Pixel lo = grid.worldToPixel(p + Vec2{-max_distance, max_distance});
-  const Pixel hi = grid.worldToPixel(p + Vec2{max_distance, -max_distance});
-  double best = max_distance;
-  for (int row = lo.row; row <= hi.row; ++row) {
-    for (int col = lo.col; col <= hi.col; ++col) {
-      const Pixel cell{col, row};
-      if (grid.at(cell) == Cell::kFree) continue;
-      const Vec2 c = grid.pixelCentre(cell);
-      const double dx = std::max(0.0, std::fabs(p.x() - c.x()) - 0.5 * res);
-      const double dy = std::max(0.0, std::fabs(p.y() - c.y()) - 0.5 * res);
-      best = std::min(best, std::hypot(dx, dy));
-    }
-  }
-  return best;
-}
 
 std::vector<SceneMarble> spawnMarbles(const World& world, const SpawnRules& rules,
                                       std::uint64_t seed) {

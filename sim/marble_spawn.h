@@ -17,11 +17,6 @@ struct SpawnRules {
   double margin = 1e-3;        // m of air between a marble and a wall or another marble
 };
 
-// Distance from `p` to the nearest non-free cell (a wall, unknown, or outside the map),
-// exact for the cell squares, searched up to `max_distance` (returns max_distance if none
-// is nearer).
-double distanceToObstacle(const GridMap& grid, const Vec2& p, double max_distance);
-
 // `count` marbles with ids 0..count-1, none in or touching a wall, none overlapping
 // another, none within start_keepout of the robot start. Same world, rules and seed =>
 // the same marbles. Throws std::runtime_error if the free space cannot hold them.

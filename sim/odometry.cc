@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/rng.h"
+#include "common/rng.h"
 
 namespace marblebot::sim {
 

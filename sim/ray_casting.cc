@@ -3,30 +3,13 @@
 #include <cmath>
 #include <limits>
 
+#include "common/grid_traversal.h"
+
 namespace marblebot::sim {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Per-axis stepping state of the traversal, in cell units along the ray.
-struct AxisStep {
-  int step;        // +1, −1 or 0 (ray parallel to the axis' grid lines)
-  double t_next;   // ray distance to the next grid line on this axis
-  double t_delta;  // ray distance between successive grid lines
-};
-
-AxisStep axisStep(double cell_coord, double dir, double resolution) {
-  if (dir > 0.0) {
-    const double to_line = std::floor(cell_coord) + 1.0 - cell_coord;
-    return {1, to_line * resolution / dir, resolution / dir};
-  }
-  if (dir < 0.0) {
-    const double to_line = cell_coord - std::floor(cell_coord);
-    return {-1, to_line * resolution / -dir, resolution / -dir};
-  }
-  return {0, kInf, kInf};
-}
 
 }  // namespace
 
@@ -39,8 +22,6 @@ WallHit castGridRay(const GridMap& grid, const Vec2& origin, const Vec2& directi
   const double v = (origin.y() - grid.origin().y()) / res;
   const int width = grid.width();
   const int height = grid.height();
-  int col = static_cast<int>(std::floor(u));
-  int j = static_cast<int>(std::floor(v));
   const Cell* cells = grid.cells().data();
   // Wall test on (col, j); the unsigned casts fold the four bounds checks into two.
   auto wall = [&](int c, int jj) {
@@ -50,22 +31,12 @@ WallHit castGridRay(const GridMap& grid, const Vec2& origin, const Vec2& directi
     }
     return cells[static_cast<std::size_t>(height - 1 - jj) * width + c] == Cell::kOccupied;
   };
-  if (wall(col, j)) return {0.0, WallFace::kInside};
-
-  AxisStep ax = axisStep(u, direction.x(), res);
-  AxisStep ay = axisStep(v, direction.y(), res);
-  for (;;) {
-    if (ax.t_next < ay.t_next) {
-      if (ax.t_next > max_range) break;
-      col += ax.step;
-      if (wall(col, j)) return {ax.t_next, WallFace::kXFace};
-      ax.t_next += ax.t_delta;
-    } else {
-      if (ay.t_next > max_range) break;
-      j += ay.step;
-      if (wall(col, j)) return {ay.t_next, WallFace::kYFace};
-      ay.t_next += ay.t_delta;
-    }
+  GridRay ray(Vec2(u, v), direction, res);
+  if (wall(ray.col(), ray.row())) return {0.0, WallFace::kInside};
+  while (ray.nextDistance() <= max_range) {
+    const double t = ray.step();
+    if (wall(ray.col(), ray.row()))
+      return {t, ray.crossedX() ? WallFace::kXFace : WallFace::kYFace};
   }
   return {kInf, WallFace::kNone};
 }

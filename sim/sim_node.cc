@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
@@ -19,10 +18,12 @@
 #include <thread>
 
 #include "common/cli.h"
+#include "common/data_path.h"
 #include "common/input_error.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
-#include "sim/bench.h"
+#include "common/log_limit.h"
+#include "sim/lockstep_gate.h"
 #include "sim/messages.h"
 #include "sim/simulator.h"
 
@@ -42,33 +43,29 @@ struct Options {
   double lockstep_timeout = -1;  // < 0: from the config
   double max_sim_time = 600.0;
   std::string url;
-  bool bench = false;
-  double bench_seconds = 60.0;
-  bool json = false;
 };
 
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// The default world: the project's bigworld if it is there, else the reference one.
+// The default world: the project's bigworld if it is there (by the data-file rule of
+// common/data_path.h, never a source path compiled in), else the reference one.
 std::string defaultWorld() {
-  for (const std::string& candidate :
-       {std::string("worlds/bigworld.yaml"),
-        std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/bigworld.yaml",
-        std::string(MARBLEBOT_SHARED_DIR) + "/reference-worlds/bigworld_floor_plan.png"}) {
-    if (std::filesystem::exists(candidate)) return candidate;
-  }
+  if (auto world = findDataFile("worlds/bigworld.yaml")) return *world;
+  if (auto plan = findSharedFile("reference-worlds/bigworld_floor_plan.png")) return *plan;
   throw InputError("--world", "", "no default world found: pass --world FILE");
 }
 
 class SimNode {
  public:
   SimNode(Simulator& sim, const Options& options)
-      : sim_(sim), options_(options), node_(kNodeName, resolveLcmUrl(options.url)) {
+      : sim_(sim),
+        options_(options),
+        node_(kNodeName, resolveLcmUrl(options.url)),
+        gate_(options.lockstep_timeout >= 0 ? options.lockstep_timeout
+                                            : sim.config().timing.lockstep_timeout) {
     lockstep_ = options.mode == "lockstep";
-    lockstep_timeout_ = options.lockstep_timeout >= 0 ? options.lockstep_timeout
-                                                      : sim.config().timing.lockstep_timeout;
     node_.subscribe<drive_command_t>("DRIVE", [this](const auto& m) { onDrive(m); });
     node_.subscribe<sim_control_t>("SIM_CONTROL", [this](const auto& m) { onControl(m); });
     node_.subscribe<heartbeat_t>("HEARTBEAT", [this](const auto& m) {
@@ -159,22 +156,19 @@ class SimNode {
   }
 
   void onDrive(const drive_command_t& m) {
+    const DriveCommand command{m.linear, m.angular};
     if (lockstep_) {
-      // Only the answer to the current tick counts; late answers to earlier ticks are
-      // stale and ignored.
-      if (m.tick == sim_.tick()) pending_ = m;
+      gate_.offer(m.tick, command);  // only the answer to the published tick counts
       return;
     }
-    apply(m);
+    apply(command);
   }
 
-  void apply(const drive_command_t& m) {
-    if (!sim_.command({m.linear, m.angular})) {
+  void apply(const DriveCommand& command) {
+    if (!sim_.command(command)) {
       node_.countDropped();
-      if (sim_.rejectedCommands() <= 3) {
-        logWarn("DRIVE: rejected linear = ", m.linear, ", angular = ", m.angular, " (",
-                sim_.rejectedCommands(), " so far)");
-      }
+      rejected_log_.warn("DRIVE: rejected linear = ", command.linear,
+                         ", angular = ", command.angular);
     }
   }
 
@@ -214,7 +208,7 @@ class SimNode {
       status_sim_ = 0.0;
       logInfo("reset with seed ", *reset_);
       reset_.reset();
-      pending_.reset();
+      gate_.clear();
     }
     if (pause_request_ != paused_) {
       paused_ = pause_request_;
@@ -237,6 +231,7 @@ class SimNode {
     }
     node_.publish("ODOM", toPoseMessage(sim_, sim_.odomPose(), sim_.odomTwist()));
     node_.publish("POSE_TRUTH", toPoseMessage(sim_, sim_.truePose(), sim_.trueTwist()));
+    gate_.expect(sim_.tick());
   }
 
   // Takes the DRIVE for this tick. Returns false when a SIM_CONTROL arrived meanwhile.
@@ -245,22 +240,21 @@ class SimNode {
       drain();
       return !control_changed_;
     }
-    const auto start = Clock::now();
-    while (!pending_ || pending_->tick != sim_.tick()) {
+    gate_.startWaiting(Clock::now());
+    while (!gate_.answered()) {
       if (control_changed_ || LcmNode::stopRequested()) return false;
-      const double left = lockstep_timeout_ - secondsSince(start);
-      if (left <= 0) {
-        if (timeouts_++ % 50 == 0) {
-          logWarn("lockstep: no DRIVE for tick ", sim_.tick(), " within ", lockstep_timeout_,
-                  " s of wall time; holding the last command (", timeouts_, " timeouts)");
+      const auto now = Clock::now();
+      if (gate_.expired(now)) {
+        if (gate_.noteTimeout()) {
+          logWarn("lockstep: no DRIVE for tick ", sim_.tick(), " within ", gate_.timeoutSeconds(),
+                  " s of wall time; holding the last command (", gate_.timeouts(), " timeouts)");
         }
         return true;
       }
-      node_.spinOnce(std::max(1, static_cast<int>(std::min(left, 0.1) * 1000)));
+      node_.spinOnce(gate_.waitMs(now));
       service();
     }
-    apply(*pending_);
-    pending_.reset();
+    apply(gate_.take());
     return true;
   }
 
@@ -322,13 +316,12 @@ class SimNode {
   Simulator& sim_;
   Options options_;
   LcmNode node_;
+  LockstepGate gate_;
+  LogLimit rejected_log_{3};
   bool lockstep_ = false;
-  double lockstep_timeout_ = 2.0;
   std::set<std::string> heard_;
-  std::optional<drive_command_t> pending_;
   std::optional<std::uint64_t> reset_;
   bool pause_request_ = false, paused_ = false, quit_ = false, control_changed_ = false;
-  long timeouts_ = 0;
   std::int64_t published_tick_ = -1;
   Clock::time_point start_wall_, status_wall_, pause_start_;
   double status_sim_ = 0.0, last_rtf_ = 0.0, paused_seconds_ = 0.0;
@@ -380,19 +373,14 @@ int main(int argc, char** argv) {
                  "stop after this many simulated seconds (0: never)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_flag("--bench", o.bench,
-               "no LCM: measure the real-time factor for physics, + lidar, + lidar + camera");
-  app.add_option("--bench-seconds", o.bench_seconds, "simulated seconds per benchmark case")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_flag("--json", o.json, "--bench: one {\"metric\",\"value\",\"unit\"} object per line");
   addLcmUrlOption(app, o.url);
   return runMain("marblebot-sim", app, argc, argv, [&] {
     o.expect = splitList(expect);
     const std::string world_path = o.world.empty() ? defaultWorld() : o.world;
     const World world = loadWorld(world_path);
     const SimConfig config = o.config.empty() ? SimConfig{} : loadSimConfig(o.config);
-    if (o.bench) return runBench(world, config, o.seed, o.bench_seconds, o.json);
+    if (o.mode == "lockstep")
+      validateLockstepConfig(config, o.config.empty() ? "--config" : o.config);
     Simulator sim(world, config, o.seed);
     SimNode node(sim, o);
     return node.run();

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "common/rng.h"
 #include "sim/marble_spawn.h"
-#include "sim/rng.h"
 
 namespace marblebot::sim {
 namespace {

@@ -14,19 +14,10 @@ if(TARGET marblebot_sim)
     DEPS marblebot_sim marblebot_lcm_node PkgConfig::YAMLCPP CLI11::CLI11)
 endif()
 
-# control: the controller-step benchmark and the membership-function / surface plotter.
-marblebot_executable(marblebot-bench-control
-  SOURCES bench_control.cc
-  DEPS marblebot_control benchmark::benchmark)
+# control: the membership-function / surface plotter.
 marblebot_executable(marblebot-fuzzy-plot
   SOURCES fuzzy_plot.cc
   DEPS marblebot_control PkgConfig::FUZZYLITE CLI11::CLI11)
-# The in-process evaluation needs the simulator library (marblebot_sim with its sensors).
-if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors)
-  marblebot_executable(marblebot-control-eval
-    SOURCES control_eval.cc
-    DEPS marblebot_control marblebot_sim PkgConfig::OPENCV nlohmann_json::nlohmann_json CLI11::CLI11)
-endif()
 
 # A fixed waypoint tour on GOAL: the planner's stand-in for the demo.
 marblebot_executable(marblebot-goal-tour
@@ -37,3 +28,14 @@ marblebot_executable(marblebot-goal-tour
 marblebot_executable(marblebot-run-picture
   SOURCES run_picture.cc
   DEPS marblebot_common marblebot::lcmtypes PkgConfig::OPENCV CLI11::CLI11)
+
+# Evaluations (tools/eval/) and benchmarks (tools/bench/): code that scores or times the
+# parts, kept out of their libraries so that a library never links what only its
+# evaluation needs (the simulator, OpenCV). One <part>.cmake per part, file names
+# prefixed by the part (sim_*, control_*, perception_*), so each part adds its own.
+file(GLOB marblebot_tool_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cmake
+     ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cmake)
+list(SORT marblebot_tool_parts)
+foreach(part ${marblebot_tool_parts})
+  include(${part})
+endforeach()

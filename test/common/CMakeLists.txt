@@ -5,3 +5,10 @@ marblebot_test(common_test
 add_dependencies(common_test marblebot-world marblebot-draw-world)
 
 marblebot_test(lcm_node_test SOURCES lcm_node_test.cc DEPS marblebot_lcm_node)
+
+# The shared helpers: random draws, the log limit, data-file lookup, grid traversal, wall
+# distances, the config-file reader.
+marblebot_test(common_helpers_test
+  SOURCES rng_test.cc log_limit_test.cc data_path_test.cc grid_traversal_test.cc
+          wall_distance_test.cc config_file_test.cc
+  DEPS marblebot_common)

@@ -1,10 +1,13 @@
-// LcmNode over memq://: typed delivery, decode errors counted, HEARTBEAT with counters.
+// LcmNode over memq://: typed delivery, decode errors counted, handler exceptions caught
+// and counted, HEARTBEAT with counters.
 #include "common/lcm_node.h"
 
 #include <gtest/gtest.h>
 
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "common/cli.h"
 
@@ -44,6 +47,51 @@ TEST(LcmNode, DeliversDecodedMessagesAndCountsGarbage) {
   EXPECT_EQ(last.decode_errors, 1);
   EXPECT_EQ(last.dropped, 1);
   EXPECT_GE(last.messages_in, 1);
+}
+
+int countLines(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+    ++n;
+  return n;
+}
+
+// A handler's exception must not unwind through liblcm's C dispatch: it is caught, the
+// message counted as dropped, the first three logged, and the node goes on delivering.
+TEST(LcmNode, HandlerExceptionsAreCountedAsDroppedAndDoNotStopTheNode) {
+  LcmNode node("test-node", "memq://");
+  int typed_calls = 0, raw_calls = 0, later = 0;
+  node.subscribe<drive_command_t>("DRIVE", [&](const drive_command_t& m) {
+    ++typed_calls;
+    if (m.tick >= 0) throw std::runtime_error("tick " + std::to_string(m.tick) + " rejected");
+  });
+  node.subscribeRaw("RAW", [&](const lcm::ReceiveBuffer*) {
+    ++raw_calls;
+    throw 42;  // not even a std::exception
+  });
+  node.subscribe<drive_command_t>("LATER", [&](const drive_command_t&) { ++later; });
+
+  testing::internal::CaptureStderr();
+  drive_command_t cmd{};
+  for (int i = 0; i < 5; ++i) {
+    cmd.tick = i;
+    node.publish("DRIVE", cmd);
+  }
+  const std::uint8_t bytes[3] = {1, 2, 3};
+  node.lcm().publish("RAW", bytes, sizeof bytes);
+  node.publish("LATER", cmd);
+  while (node.lcm().handleTimeout(0) > 0) {
+  }
+  const std::string log = testing::internal::GetCapturedStderr();
+
+  EXPECT_EQ(typed_calls, 5);
+  EXPECT_EQ(raw_calls, 1);
+  EXPECT_EQ(later, 1);
+  EXPECT_EQ(node.counters().dropped, 6);
+  EXPECT_EQ(node.counters().decode_errors, 0);
+  EXPECT_EQ(countLines(log, "handler failed"), 3) << log;
+  EXPECT_EQ(countLines(log, "tick 0 rejected"), 1) << log;
+  EXPECT_EQ(countLines(log, "tick 3 rejected"), 0) << log;
 }
 
 TEST(LcmUrl, FlagThenEnvironmentThenDefault) {

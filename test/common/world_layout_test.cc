@@ -111,7 +111,7 @@ TEST_F(WorldLayoutFile, TopLevelNotAMapping) {
 
 TEST_F(WorldLayoutFile, UnknownField) {
   const auto file = writeText("w.layout.yaml", kHeader + kRooms + "doorway: []\n");
-  testing::expectInputError(layoutError(file), file, "doorway", "unknown field");
+  testing::expectInputError(layoutError(file), file, "doorway", "unknown key");
 }
 
 TEST_F(WorldLayoutFile, MissingSize) {
@@ -175,7 +175,7 @@ TEST_F(WorldLayoutFile, DuplicateRoomLabel) {
 TEST_F(WorldLayoutFile, UnknownRoomField) {
   const auto file =
       writeText("w.layout.yaml", kHeader + "rooms:\n  - { label: 1, rectangle: [0, 0, 6, 3] }\n");
-  testing::expectInputError(layoutError(file), file, "rooms[0].rectangle", "unknown field");
+  testing::expectInputError(layoutError(file), file, "rooms[0].rectangle", "unknown key");
 }
 
 TEST_F(WorldLayoutFile, RoomRectBackwards) {

@@ -33,9 +33,9 @@
 #include "common/input_error.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
-#include "control/eval_scenarios.h"
 #include "sim/config.h"
 #include "sim/simulator.h"
+#include "tools/eval/control_eval_scenarios.h"
 
 namespace mb = marblebot;
 namespace ctl = marblebot::control;
@@ -51,7 +51,7 @@ ctl::EvalScenario findScenario(const mb::World& world, const std::string& spec,
   if (colon == std::string::npos) throw mb::InputError("--scenario", "", "expected KIND:INDEX");
   const std::string kind = spec.substr(0, colon);
   const int index = std::stoi(spec.substr(colon + 1));
-  const ctl::WallDistance walls(world);
+  const mb::WallDistance walls(world.grid);
   std::vector<ctl::EvalScenario> list;
   if (kind == "room") list = ctl::roomScenarios(world, walls, index + 1, seed);
   if (kind == "doorway") list = ctl::doorwayScenarios(world, walls, seed);
@@ -79,7 +79,7 @@ void writeWorld(const std::string& world_path, const mb::Pose2D& start, int marb
 
 // Goals in free line of sight of each other (and of the start), seeded.
 std::vector<mb::Vec2> randomGoals(const mb::World& world, int n, std::uint64_t seed) {
-  const ctl::WallDistance walls(world);
+  const mb::WallDistance walls(world.grid);
   std::mt19937_64 rng(seed);
   std::vector<mb::Vec2> goals;
   mb::Vec2 from = world.robot_start.position();

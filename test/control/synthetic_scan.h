@@ -1,5 +1,5 @@
-// Scans built from a few shapes in the robot frame, with the reference Hokuyo geometry
-// (200 beams over ±2.26889 rad, mount 0.2 m ahead, 10 m range): the inputs for driving
+// Scans built from a few shapes in the robot frame, with the simulated lidar's geometry
+// (sim/lidar_config.h: 200 beams over about 260°, mount 0.2 m ahead): the inputs for driving
 // the real engine with known situations.
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/scan.h"
+#include "sim/lidar_config.h"
 
 namespace marblebot::control::testing {
 
@@ -47,12 +48,13 @@ struct ScanBuilder {
     Scan s;
     s.utime = utime;
     s.tick = tick;
-    s.angle_min = -2.26889;
-    const int beams = 200;
-    s.angle_increment = (2.268899 - -2.26889) / (beams - 1);
-    s.range_min = 0.08;
-    s.range_max = 10.0;
-    s.mount = Vec2(0.2, 0.0);
+    const sim::LidarConfig lidar;  // the simulated lidar's geometry, from its one place
+    s.angle_min = lidar.angle_min;
+    const int beams = lidar.beams;
+    s.angle_increment = lidar.angleIncrement();
+    s.range_min = lidar.range_min;
+    s.range_max = lidar.range_max;
+    s.mount = Vec2(lidar.mount_x, 0.0);
     for (int i = 0; i < beams; ++i) {
       const double a = s.angle_min + i * s.angle_increment;
       const Vec2 d(std::cos(a), std::sin(a));

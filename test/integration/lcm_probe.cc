@@ -10,6 +10,7 @@
 
 #include "common/cli.h"
 #include "common/lcm_node.h"
+#include "sim/lidar_config.h"
 
 namespace {
 
@@ -19,14 +20,15 @@ laser_scan_t makeScan(int64_t tick) {
   laser_scan_t scan{};
   scan.utime = tick * 100000;
   scan.tick = tick;
-  scan.angle_min = -2.26889f;
-  scan.angle_increment = 4.537789f / 199.f;
-  scan.range_min = 0.08f;
-  scan.range_max = 10.f;
-  scan.mount_x = 0.2f;
-  scan.mount_height = 0.4f;
-  scan.nranges = 200;
-  for (int i = 0; i < 200; ++i)
+  const marblebot::sim::LidarConfig lidar;  // the simulated lidar's geometry
+  scan.angle_min = static_cast<float>(lidar.angle_min);
+  scan.angle_increment = static_cast<float>(lidar.angleIncrement());
+  scan.range_min = static_cast<float>(lidar.range_min);
+  scan.range_max = static_cast<float>(lidar.range_max);
+  scan.mount_x = static_cast<float>(lidar.mount_x);
+  scan.mount_height = static_cast<float>(lidar.mount_height);
+  scan.nranges = lidar.beams;
+  for (int i = 0; i < lidar.beams; ++i)
     scan.ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
   return scan;
 }

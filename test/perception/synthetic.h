@@ -12,6 +12,7 @@
 #include "common/geometry.h"
 #include "perception/camera_marbles.h"
 #include "perception/scan_points.h"
+#include "sim/lidar_config.h"
 
 namespace marblebot::perception::testing {
 
@@ -53,11 +54,13 @@ inline double rayDisc(const Vec2& o, const Vec2& d, const Disc& c) {
 inline Scan makeScan(const SyntheticWorld& world, const Pose2D& robot, double sigma = 0.0,
                      unsigned seed = 1, int beams = 200) {
   Scan scan;
-  scan.angle_min = -2.26889;
-  scan.angle_increment = (2.268899 + 2.26889) / (beams - 1);
-  scan.range_min = 0.08;
-  scan.range_max = 10.0;
-  scan.mount = Vec2(0.2, 0.0);
+  sim::LidarConfig lidar;  // the simulated lidar's geometry, from its one place
+  lidar.beams = beams;
+  scan.angle_min = lidar.angle_min;
+  scan.angle_increment = lidar.angleIncrement();
+  scan.range_min = lidar.range_min;
+  scan.range_max = lidar.range_max;
+  scan.mount = Vec2(lidar.mount_x, 0.0);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, sigma > 0 ? sigma : 1.0);
   const Vec2 origin = toParent(robot, scan.mount);

@@ -49,7 +49,7 @@ TEST_F(SimConfigTest, SetsASubset) {
 TEST_F(SimConfigTest, BadInputNamesFileAndField) {
   EXPECT_NE(errorOf("drive: { max_linaer: 1 }").find("drive.max_linaer: unknown key"),
             std::string::npos);
-  EXPECT_NE(errorOf("physiks: {}").find("physiks: unknown section"), std::string::npos);
+  EXPECT_NE(errorOf("physiks: {}").find("physiks: unknown key"), std::string::npos);
   EXPECT_NE(errorOf("physics: { iterations: lots }").find("physics.iterations"), std::string::npos);
   EXPECT_NE(errorOf("physics: { iterations: 2.5 }").find("expected an integer"), std::string::npos);
   EXPECT_NE(errorOf("timing: { tick_period: 0.101 }").find("timing.tick_period"),

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "common/wall_distance.h"
 #include "test/common/world_fixture.h"
 
 namespace marblebot::sim {

@@ -1,6 +1,6 @@
 // The evaluation's scenarios on the project worlds: deterministic, inside the rules they
 // promise (clearance, same room, distances, doorways between two rooms).
-#include "control/eval_scenarios.h"
+#include "tools/eval/control_eval_scenarios.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@ World projectWorld(const char* name) {
 
 TEST(EvalScenarios, RoomGoalsAreDeterministicAndKeepTheirPromises) {
   const World world = projectWorld("bigworld");
-  const WallDistance walls(world);
+  const WallDistance walls(world.grid);
   const ScenarioConfig config;
   const auto a = roomScenarios(world, walls, 30, 7, config, 1);
   const auto b = roomScenarios(world, walls, 30, 7, config, 1);
@@ -35,7 +35,7 @@ TEST(EvalScenarios, RoomGoalsAreDeterministicAndKeepTheirPromises) {
 
 TEST(EvalScenarios, DoorwaysJoinTwoRoomsBothWays) {
   const World world = projectWorld("bigworld");
-  const WallDistance walls(world);
+  const WallDistance walls(world.grid);
   const auto doors = doorwayScenarios(world, walls, 1);
   EXPECT_GE(doors.size(), 26u) << "13 doorways join bigworld's 14 rooms";
   EXPECT_EQ(doors.size() % 2, 0u);
@@ -49,24 +49,12 @@ TEST(EvalScenarios, DoorwaysJoinTwoRoomsBothWays) {
 
 TEST(EvalScenarios, CorridorRunGoesEndToEnd) {
   const World world = projectWorld("bigworld");
-  const WallDistance walls(world);
+  const WallDistance walls(world.grid);
   const auto runs = corridorScenarios(world, walls, 1);
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_GT(runs[0].straight, 50.0) << "the corridor is 68 m long";
   EXPECT_GT(runs[0].waypoints.size(), 10u);
   EXPECT_NEAR((runs[0].start.position() - runs[1].waypoints.back()).norm(), 0.0, 1e-9);
-}
-
-TEST(EvalScenarios, WallDistanceIsExactAgainstTheCoarseTransform) {
-  const World world = projectWorld("smallworld");
-  const WallDistance walls(world);
-  const auto scenarios = roomScenarios(world, walls, 10, 3);
-  ASSERT_FALSE(scenarios.empty());
-  for (const auto& s : scenarios) {
-    const Vec2 p = s.start.position() + Vec2(0.037, -0.021);
-    EXPECT_NEAR(walls.at(p), walls.coarse(p), world.grid.resolution() * 1.5);
-  }
-  EXPECT_EQ(walls.at(Vec2(1e3, 1e3)), 0.0) << "outside the map is wall";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 
+#include "common/data_path.h"
 #include "common/world.h"
 #include "sim/camera.h"
 #include "sim/lidar.h"
@@ -107,14 +108,14 @@ std::unique_ptr<Fixture> worldFixture(const std::string& path) {
 
 // The project's bigworld (850 × 560 cells of 10 cm, 14 rooms).
 const Fixture* bigworld() {
-  static const auto f = worldFixture(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/bigworld.yaml");
+  static const auto f = worldFixture(findDataFile("worlds/bigworld.yaml").value_or(""));
   return f.get();
 }
 
 // The reference floor plan of the original course (120 × 80 cells of 0.7056 m).
 const Fixture* referenceBigworld() {
   static const auto f =
-      worldFixture(std::string(MARBLEBOT_SHARED_DIR) + "/reference-worlds/bigworld_floor_plan.png");
+      worldFixture(findSharedFile("reference-worlds/bigworld_floor_plan.png").value_or(""));
   return f.get();
 }
 

@@ -7,6 +7,7 @@
 
 #include "control/control_config.h"
 #include "control/controller.h"
+#include "sim/lidar_config.h"
 
 namespace ctl = marblebot::control;
 using marblebot::Pose2D;
@@ -17,12 +18,13 @@ namespace {
 // A 6 m × 4 m room seen from (1, 0), heading +x, with a marble 2 m ahead-left.
 ctl::Scan roomScan() {
   ctl::Scan s;
-  s.angle_min = -2.26889;
-  s.angle_increment = (2.268899 + 2.26889) / 199;
-  s.range_min = 0.08;
-  s.range_max = 10.0;
-  s.mount = Vec2(0.2, 0.0);
-  for (int i = 0; i < 200; ++i) {
+  const marblebot::sim::LidarConfig lidar;  // the simulated lidar's geometry
+  s.angle_min = lidar.angle_min;
+  s.angle_increment = lidar.angleIncrement();
+  s.range_min = lidar.range_min;
+  s.range_max = lidar.range_max;
+  s.mount = Vec2(lidar.mount_x, 0.0);
+  for (int i = 0; i < lidar.beams; ++i) {
     const double a = s.angle_min + i * s.angle_increment;
     const double c = std::cos(a), sn = std::sin(a);
     double r = std::numeric_limits<double>::infinity();

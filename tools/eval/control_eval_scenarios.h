@@ -1,17 +1,20 @@
 // Driving scenarios for evaluating the controller on a world's map and rooms (what
-// marblebot-control-eval and the integration tests run): random reachable goals inside
+// marblebot-control-eval and the control integration tests run; evaluation code, so it
+// lives in tools/eval, outside marblebot_control): random reachable goals inside
 // rooms, passages through the doorways between adjacent rooms, and corridor runs. Only the
 // map and the room labels are used (never marble data). Deterministic for a seed.
 #pragma once
 
 #include <cstdint>
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "common/wall_distance.h"
 #include "common/world.h"
 
 namespace marblebot::control {
+
+using marblebot::WallDistance;
 
 struct EvalScenario {
   std::string kind;  // "room", "doorway", "corridor"
@@ -31,21 +34,6 @@ struct ScenarioConfig {
   double max_distance = 12.0;     // m
   double doorway_offset = 2.0;    // m from the doorway centre to start and goal
   double corridor_spacing = 4.0;  // m between corridor waypoints
-};
-
-// The distances a scenario generator and an evaluator need, computed once per world.
-class WallDistance {
- public:
-  explicit WallDistance(const World& world);
-  // Exact distance (m) from `p` to the nearest non-free cell's square (outside = wall).
-  double at(const Vec2& p) const;
-  // The distance transform's value (coarse: cell centre, minus half a cell).
-  double coarse(const Vec2& p) const;
-  bool lineClear(const Vec2& a, const Vec2& b, double clearance) const;
-
- private:
-  const World& world_;
-  cv::Mat clearance_;
 };
 
 // `count` start/goal pairs in the same room (corridor excluded when `skip_label` > 0),

@@ -1,6 +1,8 @@
-// Deterministic random numbers for the simulator: std::mt19937_64 is specified bit for bit
-// by the standard, but the std distributions are not (they differ between standard
-// libraries), so the few we need are written here. Same seed => same numbers everywhere.
+// Deterministic random numbers: std::mt19937_64 is specified bit for bit by the standard,
+// but the std distributions are not (libstdc++, libc++ and MSVC draw different numbers
+// from the same engine), so the few we need are written here. Same seed => same numbers
+// everywhere. Use these, never std::*_distribution, wherever a run must be reproducible
+// (simulator noise and marbles, evaluation scenarios).
 #pragma once
 
 #include <cmath>
@@ -8,7 +10,7 @@
 #include <numbers>
 #include <random>
 
-namespace marblebot::sim {
+namespace marblebot {
 
 // Uniform in [0, 1) with 53 random bits.
 inline double uniform01(std::mt19937_64& rng) {
@@ -42,4 +44,4 @@ inline std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-}  // namespace marblebot::sim
+}  // namespace marblebot

@@ -3,7 +3,10 @@
 // one process (the sim and control libraries together, as DESIGN.md allows for fast
 // deterministic experiments): each tick the simulator's scan and true pose go through the
 // same ControlLoop the node runs, and its DRIVE is applied before the next tick.
-// Prints a table, writes a CSV (one row per run) and a PNG of the trajectories.
+// A run succeeds when the robot centre comes within the tolerance of the goal (the
+// simulator's truth, not the controller's own "arrived") before the time limit without
+// a wall collision. Prints a table, writes a CSV (one row per run) and a PNG of the
+// trajectories.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,9 +25,9 @@
 #include "common/world_picture.h"
 #include "control/control_config.h"
 #include "control/control_loop.h"
-#include "control/eval_scenarios.h"
 #include "sim/config.h"
 #include "sim/simulator.h"
+#include "tools/eval/control_eval_scenarios.h"
 
 namespace mb = marblebot;
 namespace ctl = marblebot::control;
@@ -35,7 +38,10 @@ constexpr const char* kName = "marblebot-control-eval";
 
 struct RunResult {
   const ctl::EvalScenario* scenario = nullptr;
+  // Judged by the simulator's truth, never by the controller's own "arrived": the robot
+  // centre within the tolerance of the goal before the time limit.
   bool reached = false;
+  bool claimed = false;  // the controller said "arrived" at some tick (for the record)
   std::int64_t collisions = 0;
   double time = 0.0;       // s of simulation time to the goal (or the limit)
   double path = 0.0;       // m driven by the robot centre
@@ -63,7 +69,7 @@ ctl::Scan toScan(const mb::sim::LidarConfig& lidar, std::vector<float> ranges, s
 
 RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_config,
                       std::uint64_t seed, ctl::FuzzyController& controller,
-                      const ctl::LoopConfig& loop_config, const ctl::WallDistance& walls,
+                      const ctl::LoopConfig& loop_config, const mb::WallDistance& walls,
                       const ctl::EvalScenario& scenario, const EvalOptions& options) {
   mb::World placed = world;
   placed.robot_start = scenario.start;
@@ -87,11 +93,15 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
     const std::int64_t utime = sim.utime();
     const mb::Pose2D pose = sim.truePose();
     const auto twist = sim.trueTwist();
-    loop.onPose({utime, pose, twist.linear, twist.angular});
     // Corridor waypoints: the next one once this one is passed closely enough.
     const bool final_leg = next + 1 == scenario.waypoints.size();
-    if (!final_leg && (pose.position() - scenario.waypoints[next]).norm() < options.pass_tolerance)
-      ++next;
+    const double to_waypoint = (pose.position() - scenario.waypoints[next]).norm();
+    if (final_leg && to_waypoint <= options.tolerance) {
+      r.reached = true;
+      break;
+    }
+    loop.onPose({utime, pose, twist.linear, twist.angular});
+    if (!final_leg && to_waypoint < options.pass_tolerance) ++next;
     ctl::Goal goal;
     goal.utime = utime;
     goal.kind = ctl::GoalKind::kWaypoint;
@@ -113,8 +123,7 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
                      g.bearing, out.drive.linear, out.drive.angular);
       }
       if (out.mode == ctl::Mode::kArrived && next + 1 == scenario.waypoints.size()) {
-        r.reached = true;
-        break;
+        r.claimed = true;
       }
       sim.command({out.drive.linear, out.drive.angular});
     }
@@ -138,9 +147,14 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
   return r;
 }
 
+// A run succeeds when it reached the goal without touching a wall.
+bool runSucceeded(const RunResult& r) { return r.reached && r.collisions == 0; }
+
 struct Summary {
   int runs = 0;
+  int succeeded = 0;
   int reached = 0;
+  int collided = 0;  // runs with at least one wall collision (failed, reached or not)
   std::int64_t collisions = 0;
   double time_sum = 0.0;
   int los_runs = 0;
@@ -154,8 +168,10 @@ struct Summary {
     collisions += r.collisions;
     closest_min = std::min(closest_min, r.closest);
     closest_sum += r.closest;
-    if (!r.reached) return;
-    ++reached;
+    if (r.collisions > 0) ++collided;
+    if (r.reached) ++reached;
+    if (!runSucceeded(r)) return;
+    ++succeeded;
     time_sum += r.time;
     if (r.scenario->line_of_sight) {
       const double ratio = r.ratio;
@@ -173,13 +189,15 @@ std::string fixed(double v, int digits) {
 }
 
 void printTable(const std::map<std::string, Summary>& by_kind, const Summary& all) {
-  std::cout << "| scenarios | runs | reached | wall collisions | mean time (s) | path / straight, "
-               "line of sight (mean / max, n) | closest approach to a wall (min / mean, m) |\n"
-               "|---|---:|---:|---:|---:|---:|---:|\n";
+  std::cout << "| scenarios | runs | succeeded (reached, no collision) | reached | runs with a "
+               "collision | wall collisions | mean time (s) | path / straight, line of sight "
+               "(mean / max, n) | closest approach to a wall (min / mean, m) |\n"
+               "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   auto row = [](const std::string& name, const Summary& s) {
-    std::cout << "| " << name << " | " << s.runs << " | " << s.reached << " ("
-              << fixed(100.0 * s.reached / std::max(1, s.runs), 1) << " %) | " << s.collisions
-              << " | " << fixed(s.reached ? s.time_sum / s.reached : 0.0, 1) << " | "
+    std::cout << "| " << name << " | " << s.runs << " | " << s.succeeded << " ("
+              << fixed(100.0 * s.succeeded / std::max(1, s.runs), 1) << " %) | " << s.reached
+              << " | " << s.collided << " | " << s.collisions << " | "
+              << fixed(s.succeeded ? s.time_sum / s.succeeded : 0.0, 1) << " | "
               << fixed(s.los_runs ? s.ratio_sum / s.los_runs : 0.0, 3) << " / "
               << fixed(s.ratio_max, 3) << ", " << s.los_runs << " | " << fixed(s.closest_min, 3)
               << " / " << fixed(s.runs ? s.closest_sum / s.runs : 0.0, 3) << " |\n";
@@ -192,7 +210,8 @@ void writeCsv(const std::string& path, const std::vector<RunResult>& results) {
   std::ofstream out(path);
   if (!out) throw mb::InputError(path, "", "cannot write the CSV");
   out << "kind,index,room_from,room_to,start_x,start_y,start_theta,goal_x,goal_y,waypoints,"
-         "line_of_sight,straight_m,reached,collisions,time_s,path_m,axle_path_m,path_ratio,closest_"
+         "line_of_sight,straight_m,succeeded,reached,claimed_arrival,collisions,time_s,path_m,axle_"
+         "path_m,path_ratio,closest_"
          "m\n";
   for (const auto& r : results) {
     const auto& s = *r.scenario;
@@ -200,7 +219,8 @@ void writeCsv(const std::string& path, const std::vector<RunResult>& results) {
         << fixed(s.start.x, 3) << ',' << fixed(s.start.y, 3) << ',' << fixed(s.start.theta, 3)
         << ',' << fixed(s.waypoints.back().x(), 3) << ',' << fixed(s.waypoints.back().y(), 3) << ','
         << s.waypoints.size() << ',' << (s.line_of_sight ? 1 : 0) << ',' << fixed(s.straight, 3)
-        << ',' << (r.reached ? 1 : 0) << ',' << r.collisions << ',' << fixed(r.time, 2) << ','
+        << ',' << (runSucceeded(r) ? 1 : 0) << ',' << (r.reached ? 1 : 0) << ','
+        << (r.claimed ? 1 : 0) << ',' << r.collisions << ',' << fixed(r.time, 2) << ','
         << fixed(r.path, 3) << ',' << fixed(r.axle_path, 3) << ',' << fixed(r.ratio, 3) << ','
         << fixed(r.closest, 3) << '\n';
   }
@@ -213,7 +233,7 @@ void writePicture(const std::string& path, const mb::World& world,
       {"room", {200, 90, 0}}, {"doorway", {0, 140, 0}}, {"corridor", {160, 0, 160}}};
   for (const auto& r : results) {
     const cv::Scalar colour =
-        r.reached && r.collisions == 0 ? colours.at(r.scenario->kind) : cv::Scalar(0, 0, 255);
+        runSucceeded(r) ? colours.at(r.scenario->kind) : cv::Scalar(0, 0, 255);
     for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
       cv::line(picture, mb::pictureAt(world, picture, r.trajectory[i - 1]),
                mb::pictureAt(world, picture, r.trajectory[i]), colour, 2, cv::LINE_AA);
@@ -271,7 +291,7 @@ int main(int argc, char** argv) {
                                            ? ctl::defaultControlConfig()
                                            : ctl::loadControlConfig(control_config_path);
     ctl::FuzzyController controller(control.controller);
-    const ctl::WallDistance walls(world);
+    const mb::WallDistance walls(world.grid);
 
     std::vector<ctl::EvalScenario> scenarios =
         ctl::roomScenarios(world, walls, room_goals, seed, {}, corridor_label);
@@ -297,8 +317,9 @@ int main(int argc, char** argv) {
       by_kind[s.kind].add(results.back());
       all.add(results.back());
       const RunResult& r = results.back();
-      if (!r.reached || r.collisions) {
-        mb::logInfo(s.kind, " ", s.index, ": ", r.reached ? "reached" : "NOT reached", ", ",
+      if (!runSucceeded(r)) {
+        mb::logInfo(s.kind, " ", s.index, ": ", r.reached ? "reached" : "NOT reached",
+                    r.claimed && !r.reached ? " (the controller claimed arrival)" : "", ", ",
                     r.collisions, " collisions, from (", fixed(s.start.x, 2), ", ",
                     fixed(s.start.y, 2), ") to (", fixed(s.waypoints.back().x(), 2), ", ",
                     fixed(s.waypoints.back().y(), 2), ")");
@@ -310,16 +331,19 @@ int main(int argc, char** argv) {
                   << '\n';
       };
       metric("runs", all.runs, "count");
+      metric("succeeded", 100.0 * all.succeeded / std::max(1, all.runs), "%");
       metric("reached", 100.0 * all.reached / std::max(1, all.runs), "%");
+      metric("collided_runs", all.collided, "count");
       metric("wall_collisions", static_cast<double>(all.collisions), "count");
-      metric("mean_time", all.reached ? all.time_sum / all.reached : 0.0, "s");
+      metric("mean_time", all.succeeded ? all.time_sum / all.succeeded : 0.0, "s");
       metric("path_ratio_los_mean", all.los_runs ? all.ratio_sum / all.los_runs : 0.0, "ratio");
       metric("path_ratio_los_max", all.ratio_max, "ratio");
       metric("closest_approach_min", all.closest_min, "m");
     } else {
       printTable(by_kind, all);
-      const double rate = 100.0 * all.reached / std::max(1, all.runs);
-      std::cout << "\ntargets: reached >= 98 %: " << (rate >= 98.0 ? "met" : "NOT met")
+      const double rate = 100.0 * all.succeeded / std::max(1, all.runs);
+      std::cout << "\ntargets: succeeded (reached without a collision) >= 98 %: "
+                << (rate >= 98.0 ? "met" : "NOT met")
                 << "; 0 collisions: " << (all.collisions == 0 ? "met" : "NOT met")
                 << "; path <= 1.2 x straight (line of sight): "
                 << (all.ratio_max <= 1.2 ? "met" : "NOT met")

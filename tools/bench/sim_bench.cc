@@ -1,5 +1,7 @@
-#include "sim/bench.h"
-
+// marblebot-bench-sim: real-time factor of the simulator in-process (no LCM), for physics
+// only, + lidar, + lidar + camera, with the time per scan and per frame. (It was
+// `marblebot-sim --bench`; evaluation and benchmark code lives in tools/, not in the node.)
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/cli.h"
+#include "common/data_path.h"
+#include "common/world.h"
+#include "sim/config.h"
 #include "sim/simulator.h"
 
 namespace marblebot::sim {
@@ -76,8 +82,7 @@ Result run(const std::string& name, const World& world, SimConfig config, std::u
   return r;
 }
 
-}  // namespace
-
+// Prints a table (or, with json, one {"metric","value","unit"} object per line).
 int runBench(const World& world, const SimConfig& config, std::uint64_t seed, double seconds,
              bool json) {
   const Result results[] = {
@@ -116,4 +121,33 @@ int runBench(const World& world, const SimConfig& config, std::uint64_t seed, do
   return 0;
 }
 
+}  // namespace
 }  // namespace marblebot::sim
+
+int main(int argc, char** argv) {
+  using namespace marblebot;
+  std::string world_path;
+  std::string config_path;
+  std::uint64_t seed = 1;
+  double seconds = 60.0;
+  bool json = false;
+  CLI::App app{
+      "marblebot-bench-sim: the simulator's real-time factor in one process (no LCM) for "
+      "physics only, + lidar, + lidar + camera, driven by a deterministic wanderer; time per "
+      "physics step, scan and camera frame."};
+  app.add_option("--world", world_path,
+                 "world YAML or floor-plan PNG (default worlds/bigworld.yaml)");
+  app.add_option("--config", config_path, "simulator YAML over the defaults (see sim/sim.yaml)");
+  app.add_option("--seed", seed, "seed of the marbles and the noise")->capture_default_str();
+  app.add_option("--seconds", seconds, "simulated seconds per case")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--json", json, "one {\"metric\",\"value\",\"unit\"} object per line");
+  return runMain("marblebot-bench-sim", app, argc, argv, [&] {
+    const World world =
+        loadWorld(world_path.empty() ? dataFile("worlds/bigworld.yaml") : world_path);
+    const sim::SimConfig config =
+        config_path.empty() ? sim::SimConfig{} : sim::loadSimConfig(config_path);
+    return sim::runBench(world, config, seed, seconds, json);
+  });
+}

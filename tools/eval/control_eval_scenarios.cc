@@ -1,12 +1,13 @@
-#include "control/eval_scenarios.h"
+#include "tools/eval/control_eval_scenarios.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <queue>
 #include <random>
 
-#include "common/clearance.h"
+#include "common/rng.h"
 
 namespace marblebot::control {
 namespace {
@@ -47,42 +48,6 @@ std::vector<int> bfs(const Cells& cells, Pixel from, Ok ok) {
 
 }  // namespace
 
-WallDistance::WallDistance(const World& world)
-    : world_(world), clearance_(clearanceMetres(world.grid)) {}
-
-double WallDistance::coarse(const Vec2& p) const { return clearanceAt(clearance_, world_.grid, p); }
-
-double WallDistance::at(const Vec2& p) const {
-  const GridMap& g = world_.grid;
-  if (!g.isFree(p)) return 0.0;
-  // The transform bounds the answer; search the squares within that bound (+ a cell).
-  const double bound = coarse(p) + 1.5 * g.resolution();
-  const Pixel c = g.worldToPixel(p);
-  const int reach = static_cast<int>(std::ceil(bound / g.resolution())) + 1;
-  double best = bound;
-  const double half = 0.5 * g.resolution();
-  for (int dr = -reach; dr <= reach; ++dr) {
-    for (int dc = -reach; dc <= reach; ++dc) {
-      const Pixel q{c.col + dc, c.row + dr};
-      if (g.at(q) == Cell::kFree) continue;
-      const Vec2 centre = g.pixelCentre(q);
-      const double dx = std::max(0.0, std::abs(p.x() - centre.x()) - half);
-      const double dy = std::max(0.0, std::abs(p.y() - centre.y()) - half);
-      best = std::min(best, std::hypot(dx, dy));
-    }
-  }
-  return best;
-}
-
-bool WallDistance::lineClear(const Vec2& a, const Vec2& b, double clearance) const {
-  const double length = (b - a).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.05)));
-  for (int i = 0; i <= n; ++i) {
-    if (coarse(a + (b - a) * (static_cast<double>(i) / n)) < clearance) return false;
-  }
-  return true;
-}
-
 std::vector<EvalScenario> roomScenarios(const World& world, const WallDistance& walls, int count,
                                         std::uint64_t seed, const ScenarioConfig& config,
                                         int skip_label) {
@@ -102,13 +67,13 @@ std::vector<EvalScenario> roomScenarios(const World& world, const WallDistance& 
   std::vector<int> labels;
   for (const auto& [label, list] : spots) labels.push_back(label);
   if (labels.empty()) return out;
+  // The project's own draws (common/rng.h): the same scenarios with any standard library.
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> heading(-M_PI, M_PI);
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < count * 200; ++attempt) {
-    const int label = labels[std::uniform_int_distribution<std::size_t>(0, labels.size() - 1)(rng)];
+    const int label = labels[uniformIndex(rng, labels.size())];
     const auto& list = spots[label];
-    const Pixel a = list[std::uniform_int_distribution<std::size_t>(0, list.size() - 1)(rng)];
-    const Pixel b = list[std::uniform_int_distribution<std::size_t>(0, list.size() - 1)(rng)];
+    const Pixel a = list[uniformIndex(rng, list.size())];
+    const Pixel b = list[uniformIndex(rng, list.size())];
     const Vec2 pa = world.grid.pixelCentre(a);
     const Vec2 pb = world.grid.pixelCentre(b);
     const double d = (pb - pa).norm();
@@ -121,7 +86,7 @@ std::vector<EvalScenario> roomScenarios(const World& world, const WallDistance& 
     EvalScenario s;
     s.kind = "room";
     s.index = static_cast<int>(out.size());
-    s.start = {pa.x(), pa.y(), heading(rng)};
+    s.start = {pa.x(), pa.y(), uniform(rng, -std::numbers::pi, std::numbers::pi)};
     s.waypoints = {pb};
     s.line_of_sight = walls.lineClear(pa, pb, config.path_clearance);
     s.room_from = s.room_to = label;
@@ -156,7 +121,6 @@ std::vector<EvalScenario> doorwayScenarios(const World& world, const WallDistanc
     }
   }
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
   std::vector<char> seen(boundary.size(), 0);
   for (std::size_t i = 0; i < boundary.size(); ++i) {
     if (!boundary[i] || seen[i]) continue;
@@ -205,7 +169,8 @@ std::vector<EvalScenario> doorwayScenarios(const World& world, const WallDistanc
         const Vec2 from = dir ? pb : pa;
         const Vec2 to = dir ? pa : pb;
         const Vec2 n = dir ? Vec2(-normal) : normal;
-        s.start = {from.x(), from.y(), wrapAngle(std::atan2(n.y(), n.x()) + jitter(rng))};
+        s.start = {from.x(), from.y(),
+                   wrapAngle(std::atan2(n.y(), n.x()) + uniform(rng, -0.5, 0.5))};
         s.waypoints = {to};
         s.line_of_sight = walls.lineClear(from, to, config.path_clearance);
         s.room_from = dir ? lb : la;

@@ -1,0 +1,4 @@
+# The control evaluation's scenario generator (tools/eval/control_eval_scenarios.*).
+marblebot_test(control_eval_scenarios_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/control_eval_scenarios_test.cc
+  DEPS marblebot_control_eval)
