@@ -1,7 +1,7 @@
 // Hand-made lidar sweeps for unit tests (control and perception): the reference lidar's
 // geometry (sim::LidarConfig's defaults: 200 beams over ±2.27 rad, mount 0.2 m ahead,
 // 10 m range) cast against straight walls and circles by exact ray intersection, with
-// optional Gaussian noise from the project's own deterministic generator (sim/rng.h), so
+// optional Gaussian noise from the project's own deterministic generator (common/rng.h), so
 // a test's noisy scan is the same on every standard library. Header-only.
 #pragma once
 
@@ -15,7 +15,7 @@
 #include "common/geometry.h"
 #include "common/laser_scan.h"
 #include "sim/lidar.h"
-#include "sim/rng.h"
+#include "common/rng.h"
 
 namespace marblebot::testing {
 
@@ -85,7 +85,7 @@ inline LaserScan makeScan(const SyntheticWorld& world, const Pose2D& robot = {},
       scan.ranges.push_back(std::numeric_limits<float>::infinity());
       continue;
     }
-    if (sigma > 0) t += sigma * sim::standardNormal(rng);
+    if (sigma > 0) t += sigma * standardNormal(rng);
     scan.ranges.push_back(static_cast<float>(std::clamp(t, scan.range_min, scan.range_max)));
   }
   return scan;
