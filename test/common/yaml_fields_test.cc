@@ -100,7 +100,7 @@ TEST(YamlFieldsRead, UnknownKeysAreNamedWithTheirPrefix) {
   const YAML::Node n = YAML::Load("{start: 1, goal: 2}");
   EXPECT_NO_THROW(rejectUnknownKeys(n, {"start", "goal", "other"}, "r.yaml", "robot."));
   expectInputError(errorOf([&] { rejectUnknownKeys(n, {"start"}, "r.yaml", "robot."); }), "r.yaml",
-                   "robot.goal", "unknown field");
+                   "robot.goal", "unknown key");
 }
 
 }  // namespace

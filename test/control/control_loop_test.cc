@@ -153,7 +153,8 @@ TEST(ControlLoopLockstep, ScanKWaitsForGoalK) {
   // A goal that comes first lets its scan through at once.
   goal.utime = 4 * kTick;
   EXPECT_FALSE(loop.offerGoal(goal, 4).has_value());
-  EXPECT_TRUE(loop.offerScan(marblebot::testing::makeScan({}, {}, 0.0, 1, 200, 4 * kTick, 4)).has_value());
+  EXPECT_TRUE(
+      loop.offerScan(marblebot::testing::makeScan({}, {}, 0.0, 1, 200, 4 * kTick, 4)).has_value());
 }
 
 TEST_F(LoopFixture, WithoutWaitingEveryScanIsAnsweredAtOnce) {

@@ -100,12 +100,12 @@ map: {resolution: 0.05, width: 300, height: 200, origin: [-7.5, -5.0]}
 TEST_F(PipelineConfigFile, BadValuesNameTheFileAndTheKey) {
   expectError("line_algorithm: hough\n", "line_algorithm", "incremental or split_and_merge");
   expectError("lidar_noise_sigma: -0.01\n", "lidar_noise_sigma", ">= 0");
-  expectError("lidar_noise_sigma: loud\n", "lidar_noise_sigma", "not a valid value");
+  expectError("lidar_noise_sigma: loud\n", "lidar_noise_sigma", "expected a number");
   expectError("expected_beams: 0\n", "expected_beams", "> 0");
-  expectError("lines: {min_points: many}\n", "lines.min_points", "not a valid value");
-  expectError("marbles: {sphere_radius: [1]}\n", "marbles.sphere_radius", "not a valid value");
-  expectError("fusion: {drop_misses: 1.5}\n", "fusion.drop_misses", "not a valid value");
-  expectError("map: {origin: here}\n", "map.origin", "expected [x, y]");
+  expectError("lines: {min_points: many}\n", "lines.min_points", "expected a number");
+  expectError("marbles: {sphere_radius: [1]}\n", "marbles.sphere_radius", "expected a number");
+  expectError("fusion: {drop_misses: 1.5}\n", "fusion.drop_misses", "expected an integer");
+  expectError("map: {origin: here}\n", "map.origin", "expected a list of 2 numbers");
   expectError("map: {width: 0}\n", "map", "width");
   expectError("map: {resolution: 0}\n", "map", "resolution");
 }
@@ -116,9 +116,9 @@ TEST_F(PipelineConfigFile, UnreadableOrNotYaml) {
     loadPipelineConfig(missing);
     ADD_FAILURE() << "no error for a missing file";
   } catch (const InputError& e) {
-    marblebot::testing::expectInputError(e, missing, "", "cannot read");
+    marblebot::testing::expectInputError(e, missing, "", "does not exist");
   }
-  expectError("lines: [unclosed\n", "", "not YAML");
+  expectError("lines: [unclosed\n", "yaml", "parse error");
 }
 
 // A good sweep of the default lidar: a wall 4 m ahead.

@@ -14,8 +14,8 @@
 
 #include "common/geometry.h"
 #include "common/laser_scan.h"
-#include "sim/lidar.h"
 #include "common/rng.h"
+#include "sim/lidar.h"
 
 namespace marblebot::testing {
 

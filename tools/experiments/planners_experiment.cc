@@ -21,17 +21,18 @@
 #include "common/cli.h"
 #include "common/input_error.h"
 #include "common/log.h"
+#include "common/wall_distance.h"
 #include "common/world.h"
 #include "common/world_picture.h"
 #include "control/control_config.h"
 #include "control/control_loop.h"
-#include "control/eval_scenarios.h"
 #include "planning/oracle.h"
 #include "planning/path_planner.h"
 #include "planning/tangent_bug.h"
 #include "sim/config.h"
 #include "sim/lidar.h"
 #include "sim/simulator.h"
+#include "tools/eval/control_eval_scenarios.h"
 
 namespace mb = marblebot;
 namespace ctl = marblebot::control;
@@ -135,7 +136,7 @@ struct Options {
 template <typename GoalFn>
 void drive(const mb::World& world, const mb::sim::SimConfig& sim_config,
            ctl::FuzzyController& controller, const ctl::LoopConfig& loop_config,
-           const ctl::WallDistance& walls, const Options& options, double max_speed, Run& run,
+           const mb::WallDistance& walls, const Options& options, double max_speed, Run& run,
            GoalFn goal_for) {
   mb::sim::Simulator sim(world, sim_config, 1);
   sim.resetWithMarbles({});
@@ -188,7 +189,7 @@ void drive(const mb::World& world, const mb::sim::SimConfig& sim_config,
 
 Run runModel(const mb::World& world, const mb::sim::SimConfig& sim_config,
              ctl::FuzzyController& controller, const ctl::LoopConfig& loop_config,
-             const ctl::WallDistance& walls, const Options& options, const pl::PathPlanner& planner,
+             const mb::WallDistance& walls, const Options& options, const pl::PathPlanner& planner,
              const Target& target) {
   Run run;
   run.planner = pl::plannerKindName(planner.config().kind);
@@ -220,7 +221,7 @@ Run runModel(const mb::World& world, const mb::sim::SimConfig& sim_config,
 
 Run runBug(const mb::World& world, const mb::sim::SimConfig& sim_config,
            ctl::FuzzyController& controller, const ctl::LoopConfig& loop_config,
-           const ctl::WallDistance& walls, const Options& options, pl::TangentBugConfig config,
+           const mb::WallDistance& walls, const Options& options, pl::TangentBugConfig config,
            const Target& target) {
   Run run;
   run.planner = std::string("bug-") + pl::bugVariantName(config.variant);
@@ -402,7 +403,7 @@ int main(int argc, char** argv) {
                                            ? ctl::defaultControlConfig()
                                            : ctl::loadControlConfig(control_config_path);
     ctl::FuzzyController controller(control.controller);
-    const ctl::WallDistance walls(world);
+    const mb::WallDistance walls(world.grid);
 
     std::vector<Target> targets = world.rooms.empty() ? openPoints(world, open_points, open_spacing)
                                                       : roomTargets(world, room_clearance);
