@@ -3,7 +3,7 @@
 if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors AND TARGET marblebot_planning)
   marblebot_executable(marblebot-planners-experiment
     SOURCES planners_experiment.cc
-    DEPS marblebot_planning marblebot_control marblebot_control_eval marblebot_sim PkgConfig::OPENCV CLI11::CLI11)
+    DEPS marblebot_planning marblebot_control marblebot_sim PkgConfig::OPENCV CLI11::CLI11)
 endif()
 # The oracle tour of a recorded mission run (tools/experiments/mission).
 if(TARGET marblebot_planning)

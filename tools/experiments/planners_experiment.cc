@@ -32,7 +32,6 @@
 #include "sim/config.h"
 #include "sim/lidar.h"
 #include "sim/simulator.h"
-#include "tools/eval/control_eval_scenarios.h"
 
 namespace mb = marblebot;
 namespace ctl = marblebot::control;
