@@ -1,0 +1,108 @@
+// Exact DP on a case solved by hand, and on the seed's graphs against brute force over
+// every deterministic first-visit order.
+#include "learning/dp.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "graphs.h"
+#include "learning/heuristic.h"
+#include "learning/rollout.h"
+
+namespace ml = marblebot::learning;
+
+TEST(Dp, TriangleSolvedByHand) {
+  const ml::RoomMdp mdp(ml::testing::triangle());
+  const ml::DpSolution dp(mdp);
+  const std::uint32_t s0 = 0b001;  // room index 0 (label 1) visited
+  EXPECT_NEAR(dp.startValue(), 25.2, 1e-9);
+  EXPECT_NEAR(dp.q(0, s0, 0), 25.2, 1e-9);  // 1→2
+  EXPECT_NEAR(dp.q(0, s0, 1), 23.2, 1e-9);  // 1→3
+  // Inside a set: from room 3 with {1, 3} visited, 3→2 (8) beats 3→1→2 (−4 + 0.9·9).
+  EXPECT_NEAR(dp.value(2, 0b101), 8.0, 1e-9);
+  EXPECT_NEAR(dp.value(0, 0b101), 9.0, 1e-9);
+  // From room 1 with {1, 2}: straight to 3 (16) beats through 2 (−1 + 0.9·18 = 15.2).
+  EXPECT_NEAR(dp.value(0, 0b011), 16.0, 1e-9);
+  EXPECT_NEAR(dp.value(1, 0b011), 18.0, 1e-9);
+  const ml::Rollout policy = dp.policy();
+  EXPECT_TRUE(policy.terminated);
+  EXPECT_EQ(policy.order, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(policy.moves, (std::vector<int>{2, 3}));
+  EXPECT_NEAR(policy.discounted_return, 25.2, 1e-9);
+  EXPECT_NEAR(policy.undiscounted_return, 27.0, 1e-9);
+}
+
+// On the seed's five rooms the optimum needs a move back through a visited room
+// (5 → 3 → 4 → 3 → 2 → 1): the value iteration inside a set.
+TEST(Dp, FiveRoomsNeedsMovesThroughVisitedRooms) {
+  const ml::RoomMdp mdp(ml::readRoomGraph(ml::testing::example("fiveroom_seed.json")));
+  const ml::DpSolution dp(mdp);
+  const ml::Rollout policy = dp.policy();
+  EXPECT_EQ(policy.moves, (std::vector<int>{5, 3, 4, 3, 2, 1}));
+  EXPECT_EQ(policy.order, (std::vector<int>{3, 5, 4, 2, 1}));
+  EXPECT_NEAR(policy.discounted_return, dp.startValue(), 1e-9);
+  // The seed's table 1 entry 3→5 is the immediate reward 20 − 0.6·4.24 = 17.456.
+  const int s = mdp.start();
+  EXPECT_NEAR(mdp.reward(s, 2, 1u << s), 17.456, 1e-9);
+}
+
+// No order walked along shortest paths beats DP, and the best of them reaches it on the
+// seed's graphs (its optimum is such a walk).
+TEST(Dp, NoOrderBeatsTheOptimum) {
+  for (const char* name : {"fiveroom_seed.json", "fiveroom_text.json"}) {
+    const ml::RoomMdp mdp(ml::readRoomGraph(ml::testing::example(name)));
+    const ml::DpSolution dp(mdp);
+    std::vector<int> targets;
+    for (int r = 0; r < mdp.rooms(); ++r) {
+      if (r != mdp.start()) targets.push_back(r);
+    }
+    double best = -1e300;
+    do {
+      const double v = ml::walkOrder(mdp, targets).discounted_return;
+      EXPECT_LE(v, dp.startValue() + 1e-9) << name;
+      best = std::max(best, v);
+    } while (std::next_permutation(targets.begin(), targets.end()));
+    EXPECT_NEAR(best, dp.startValue(), 1e-9) << name;
+  }
+}
+
+TEST(Rollout, ALoopingPolicyIsScoredAsItsEndlessCycle) {
+  const ml::RoomMdp mdp(ml::testing::triangle());
+  // 1 → 2 → 1 → 2 ...: 9, then −1 forever: 9 + 0.9·(−1)/(1 − 0.9) = 0.
+  const ml::Rollout r = ml::rolloutDense(mdp, [](int, std::uint32_t) { return 0; });
+  EXPECT_FALSE(r.terminated);
+  EXPECT_NEAR(r.discounted_return, 9.0 - 0.9 / 0.1, 1e-9);
+}
+
+TEST(Heuristic, WithinTwoPercentOfDpOnTheSeedsFourteenRooms) {
+  const ml::RoomMdp mdp(ml::readRoomGraph(ml::testing::example("fourteen_seed.json")));
+  const ml::DpSolution dp(mdp);
+  const ml::HeuristicResult h = ml::solveHeuristic(mdp);
+  EXPECT_TRUE(h.rollout.terminated);
+  EXPECT_EQ(h.rollout.order.size(), 14u);
+  EXPECT_LE(h.rollout.discounted_return, dp.startValue() + 1e-9);
+  EXPECT_GE(h.rollout.discounted_return, h.greedy_return);
+  EXPECT_LT((dp.startValue() - h.rollout.discounted_return) / dp.startValue(), 0.02);
+}
+
+// A building beyond the dense solvers: a 5 × 5 grid of rooms. Every room is planned.
+TEST(Heuristic, PlansTwentyFiveRooms) {
+  ml::RoomGraphSpec spec;
+  spec.start = 13;
+  for (int i = 1; i <= 25; ++i) {
+    spec.labels.push_back(i);
+    spec.p.push_back(0.01 * ((i * 7) % 11 + 1));
+  }
+  for (int i = 0; i < 25; ++i) {
+    if (i % 5 < 4) spec.edges.push_back({i + 1, i + 2, 2.0 + (i % 3)});
+    if (i < 20) spec.edges.push_back({i + 1, i + 6, 3.0 + (i % 2)});
+  }
+  const ml::RoomMdp mdp(spec);
+  const ml::HeuristicResult h = ml::solveHeuristic(mdp);
+  EXPECT_TRUE(h.rollout.terminated);
+  std::vector<int> order = h.rollout.order;
+  std::sort(order.begin(), order.end());
+  EXPECT_EQ(order, spec.labels);
+  EXPECT_EQ(h.rollout.order.front(), 13);
+}

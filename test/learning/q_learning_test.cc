@@ -1,0 +1,67 @@
+// Q-learning converges to the DP policy on the seed's five rooms with a fixed seed, and
+// is reproducible.
+#include "learning/q_learning.h"
+
+#include <gtest/gtest.h>
+
+#include "graphs.h"
+#include "learning/dp.h"
+#include "learning/plan.h"
+
+namespace ml = marblebot::learning;
+
+TEST(QLearning, ConvergesToTheDpPolicyOnFiveRooms) {
+  for (const char* name : {"fiveroom_seed.json", "fiveroom_text.json"}) {
+    const ml::RoomMdp mdp(ml::readRoomGraph(ml::testing::example(name)));
+    const ml::DpSolution dp(mdp);
+    ml::QParams params;  // the seed's: α 0.1, ε 0.05
+    params.seed = 42;
+    ml::QLearner q(mdp, params);
+    q.train(10000);
+    const ml::Rollout learned = q.policy(), optimal = dp.policy();
+    EXPECT_TRUE(learned.terminated) << name;
+    EXPECT_EQ(learned.moves, optimal.moves) << name;
+    EXPECT_NEAR(learned.discounted_return, dp.startValue(), 1e-9) << name;
+    // Along the greedy path Q has converged to Q*.
+    const int s = mdp.start();
+    const int k = q.greedy(s, 1u << s);
+    EXPECT_NEAR(q.q(s, 1u << s, k), dp.q(s, 1u << s, k), 1e-3) << name;
+  }
+}
+
+TEST(QLearning, SameSeedSameTable) {
+  const ml::RoomMdp mdp(ml::readRoomGraph(ml::testing::example("fiveroom_seed.json")));
+  ml::QParams params;
+  params.seed = 7;
+  ml::QLearner a(mdp, params), b(mdp, params);
+  a.train(500);
+  b.train(500);
+  EXPECT_EQ(a.updates(), b.updates());
+  const int s = mdp.start();
+  for (int k = 0; k < mdp.degree(s); ++k) EXPECT_EQ(a.q(s, 1u << s, k), b.q(s, 1u << s, k));
+}
+
+TEST(QLearning, TriangleOptimum) {
+  const ml::RoomMdp mdp(ml::testing::triangle());
+  ml::QParams params;
+  params.seed = 3;
+  ml::QLearner q(mdp, params);
+  q.train(5000);
+  EXPECT_NEAR(q.q(0, 0b001, 0), 25.2, 1e-3);
+  EXPECT_EQ(q.policy().order, (std::vector<int>{1, 2, 3}));
+}
+
+TEST(Plan, BeyondSixteenRoomsTheHeuristicPlans) {
+  ml::RoomGraphSpec spec;
+  spec.start = 1;
+  for (int i = 1; i <= 18; ++i) {
+    spec.labels.push_back(i);
+    spec.p.push_back(1.0 + i % 4);
+    if (i > 1) spec.edges.push_back({i - 1, i, 1.0 + i % 3});
+  }
+  ml::PlanOptions options;  // asks for Q-learning
+  const ml::Plan plan = ml::makePlan(ml::RoomMdp(spec), options);
+  EXPECT_EQ(plan.policy, "greedy_2opt");
+  EXPECT_FALSE(plan.optimum.has_value());
+  EXPECT_EQ(plan.rollout.order.size(), 18u);
+}
