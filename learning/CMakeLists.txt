@@ -2,9 +2,10 @@
 # the store of finds -> marblebot_learning (pure, no LCM) and marblebot-learner.
 marblebot_library(marblebot_learning
   SOURCES mdp.cc rollout.cc dp.cc q_learning.cc heuristic.cc plan.cc graph_file.cc
-          solve_command.cc
-  DEPS marblebot_core nlohmann_json::nlohmann_json)
+          solve_command.cc find_store.cc run_tracker.cc world_graph.cc
+  DEPS marblebot_planning marblebot_core nlohmann_json::nlohmann_json)
 
+# The node and `solve`: one executable.
 marblebot_executable(marblebot-learner
-  SOURCES learner_main.cc
-  DEPS marblebot_learning CLI11::CLI11)
+  SOURCES learner_main.cc learner_node.cc
+  DEPS marblebot_learning marblebot_lcm_node CLI11::CLI11)
