@@ -59,6 +59,11 @@ class LearnerNode {
     while (!sim_stopping_ && node_.spinOnce(100)) {
     }
     if (mission_ended_ || sim_stopping_) record();
+    // The simulator is ending: stay a moment, so that a launcher sees the simulator end
+    // first (tools/launch lets the planner finish after it), unless told to stop.
+    const auto linger = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (sim_stopping_ && std::chrono::steady_clock::now() < linger && node_.spinOnce(100)) {
+    }
     const RunRecord& run = tracker_.record();
     const double t90 = timeToFraction(run, 0.9);
     nlohmann::json summary = {
