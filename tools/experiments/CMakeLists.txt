@@ -11,3 +11,4 @@ if(TARGET marblebot_planning)
     SOURCES mission_oracle.cc
     DEPS marblebot_planning marblebot::lcmtypes PkgConfig::LCM nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/learning.cmake OPTIONAL)  # the learner (issue 9)
