@@ -9,6 +9,7 @@
 //   table1       the start state's Q-values on five rooms, Q-learning's beside DP's, and the
 //                seed's table 1 beside our immediate rewards
 //   convergence  the greedy policy's gap to DP against episodes, five and fourteen rooms
+//   heuristic    the greedy 2-opt tour's gap to DP on --trials random buildings of 8-16 rooms
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -23,6 +24,7 @@
 #include "learning/dp.h"
 #include "learning/find_store.h"
 #include "learning/graph_file.h"
+#include "learning/heuristic.h"
 #include "learning/q_learning.h"
 #include "planning/room_graph.h"
 #include "sim/marble_spawn.h"
@@ -255,6 +257,49 @@ int convergence(const Options& o) {
   return 0;
 }
 
+// The heuristic's gap to DP on random buildings DP can still solve: n rooms (8..16), a
+// random spanning tree plus a few extra doorways, lengths 1-6 units, p uniform in
+// (0.01, 0.15), the seed's constants with dist_factor 0.6.
+int heuristic(const Options& o) {
+  auto csv = csvFile(o, "heuristic.csv");
+  csv << "case,rooms,optimum,heuristic,gap\n";
+  std::mt19937_64 rng(o.seed);
+  std::vector<double> gaps;
+  const int cases = o.trials;
+  for (int c = 0; c < cases; ++c) {
+    ml::RoomGraphSpec spec;
+    const int n = 8 + static_cast<int>(mb::uniformIndex(rng, 9));
+    spec.start = 1;
+    spec.params.dist_factor = 0.6;
+    for (int i = 1; i <= n; ++i) {
+      spec.labels.push_back(i);
+      spec.p.push_back(mb::uniform(rng, 0.01, 0.15));
+      if (i > 1) spec.edges.push_back({1 + static_cast<int>(mb::uniformIndex(rng, i - 1)), i, mb::uniform(rng, 1.0, 6.0)});
+    }
+    for (int extra = 0; extra < n / 4; ++extra) {
+      const int a = 1 + static_cast<int>(mb::uniformIndex(rng, n)), b = 1 + static_cast<int>(mb::uniformIndex(rng, n));
+      bool dup = a == b;
+      for (const auto& e : spec.edges) dup = dup || (e.a == a && e.b == b) || (e.a == b && e.b == a);
+      if (!dup) spec.edges.push_back({a, b, mb::uniform(rng, 1.0, 6.0)});
+    }
+    const ml::RoomMdp mdp(spec);
+    const double best = ml::DpSolution(mdp).startValue();
+    const double h = ml::solveHeuristic(mdp).rollout.discounted_return;
+    const double gap = std::max(0.0, (best - h) / std::abs(best));
+    gaps.push_back(gap);
+    csv << c << ',' << n << ',' << best << ',' << h << ',' << gap << '\n';
+  }
+  std::sort(gaps.begin(), gaps.end());
+  double mean = 0.0;
+  int optimal = 0;
+  for (double g : gaps) mean += g / gaps.size(), optimal += g < 1e-9;
+  std::cout << "greedy 2-opt against DP on " << cases << " random buildings of 8-16 rooms: optimal in " << optimal
+            << ", mean gap " << std::setprecision(3) << 100.0 * mean << " %, 95th percentile "
+            << 100.0 * gaps[static_cast<std::size_t>(0.95 * (gaps.size() - 1))] << " %, worst " << 100.0 * gaps.back()
+            << " %\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -262,9 +307,9 @@ int main(int argc, char** argv) {
       "marblebot-learning-experiment: the seed's learning tests (A.1, A.3, table 1) and "
       "convergence"};
   Options o;
-  app.add_option("command", o.command, "a1, a3, table1 or convergence")
+  app.add_option("command", o.command, "a1, a3, table1, convergence or heuristic")
       ->required()
-      ->check(CLI::IsMember({"a1", "a3", "table1", "convergence"}));
+      ->check(CLI::IsMember({"a1", "a3", "table1", "convergence", "heuristic"}));
   app.add_option("--out", o.out, "folder for the CSV files")->capture_default_str();
   app.add_option("--world", o.world, "a1: the world (default bigworld)");
   app.add_option("--graph", o.graph,
@@ -283,6 +328,7 @@ int main(int argc, char** argv) {
     if (o.command == "a1") return a1(o);
     if (o.command == "a3") return a3(o);
     if (o.command == "table1") return table1(o);
+    if (o.command == "heuristic") return heuristic(o);
     return convergence(o);
   });
 }
