@@ -196,6 +196,8 @@ int runLearnerNode(const NodeOptions& options) {
     graph.spec.p[i] = probability.at(graph.spec.labels[i]);
   const RoomMdp mdp(graph.spec);
   const Plan plan = makePlan(mdp, options.plan);
+  if (plan.fell_back)
+    logWarn("Q-learning's greedy policy loops without visiting every room: DP's order instead");
   std::string ps;
   for (const auto& [room, p] : probability)
     ps += " " + std::to_string(room) + ":" + std::to_string(p).substr(0, 5);

@@ -62,6 +62,12 @@ Plan makePlan(const RoomMdp& mdp, const PlanOptions& options) {
     plan.updates = learner.updates();
     plan.policy = "q_learning";
     plan.rollout = learner.policy();
+    if (!plan.rollout.terminated) {
+      // Its greedy policy loops without visiting every room: the mission gets the optimum.
+      plan.fell_back = true;
+      plan.policy = "dp_optimal";
+      plan.rollout = dp->policy();
+    }
     const int s = mdp.start();
     for (int k = 0; k < mdp.degree(s); ++k) plan.start_q.push_back(learner.q(s, 1u << s, k));
   }

@@ -23,6 +23,7 @@ nlohmann::json solveJson(const RoomMdp& mdp, const Plan& plan) {
   if (plan.method == Method::kQ) {
     out["episodes"] = plan.episodes;
     out["updates"] = plan.updates;
+    out["fell_back_to_dp"] = plan.fell_back;
   }
   if (mdp.rooms() <= kMaxDenseRooms) {
     const DpSolution dp(mdp);

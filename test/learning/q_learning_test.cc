@@ -65,3 +65,17 @@ TEST(Plan, BeyondSixteenRoomsTheHeuristicPlans) {
   EXPECT_FALSE(plan.optimum.has_value());
   EXPECT_EQ(plan.rollout.order.size(), 18u);
 }
+
+// Too few episodes to leave the first room's loop: the plan is DP's, never an incomplete order.
+TEST(Plan, ALoopingQPolicyFallsBackToDp) {
+  const ml::RoomMdp mdp(ml::readRoomGraph(ml::testing::example("fourteen_seed.json")));
+  ml::PlanOptions options;
+  options.episodes = 1;
+  options.q.epsilon = 0.0;
+  options.q.initial_q = 1000.0;  // optimistic: every unexplored move looks best, so it loops
+  const ml::Plan plan = ml::makePlan(mdp, options);
+  ASSERT_TRUE(plan.fell_back);  // deterministic: seed 1
+  EXPECT_EQ(plan.policy, "dp_optimal");
+  EXPECT_TRUE(plan.rollout.terminated);
+  EXPECT_EQ(plan.rollout.order.size(), 14u);
+}
