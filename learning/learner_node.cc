@@ -196,6 +196,10 @@ int runLearnerNode(const NodeOptions& options) {
     graph.spec.p[i] = probability.at(graph.spec.labels[i]);
   const RoomMdp mdp(graph.spec);
   const Plan plan = makePlan(mdp, options.plan);
+  if (plan.completed) {
+    logWarn(
+        "the optimal policy loops before visiting every room: the rest in the heuristic's order");
+  }
   if (plan.fell_back)
     logWarn("Q-learning's greedy policy loops without visiting every room: DP's order instead");
   std::string ps;

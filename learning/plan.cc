@@ -1,5 +1,6 @@
 #include "learning/plan.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -70,6 +71,19 @@ Plan makePlan(const RoomMdp& mdp, const PlanOptions& options) {
     }
     const int s = mdp.start();
     for (int k = 0; k < mdp.degree(s); ++k) plan.start_q.push_back(learner.q(s, 1u << s, k));
+  }
+  if (!plan.rollout.terminated) {
+    // The optimum itself can loop for ever: with discounting, bouncing between two near
+    // rooms is worth more than a far room whose reward is below its distance cost. The
+    // mission needs every room: the rest follow in the heuristic's order.
+    plan.completed = true;
+    const Rollout tour = solveHeuristic(mdp).rollout;
+    for (int label : tour.order) {
+      if (std::find(plan.rollout.order.begin(), plan.rollout.order.end(), label) ==
+          plan.rollout.order.end()) {
+        plan.rollout.order.push_back(label);
+      }
+    }
   }
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return plan;

@@ -37,6 +37,9 @@ struct Plan {
   long episodes = 0;              // Q-learning's, when it ran
   // Q-learning's greedy policy looped without visiting every room, so DP's is given.
   bool fell_back = false;
+  // The policy (even DP's) never visits every room; the order was completed with the
+  // heuristic's (rollout.order names every room, rollout.moves only the policy's).
+  bool completed = false;
   long updates = 0;
   double seconds = 0.0;  // wall time of the solve (for logs only)
   // The Q-learning table's start-state values, [k] = Q(start, {start}, k) (method q only).

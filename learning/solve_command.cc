@@ -15,7 +15,8 @@ nlohmann::json solveJson(const RoomMdp& mdp, const Plan& plan) {
                         {"return", plan.rollout.discounted_return},
                         {"order", plan.rollout.order},
                         {"moves", plan.rollout.moves},
-                        {"terminated", plan.rollout.terminated}};
+                        {"terminated", plan.rollout.terminated},
+                        {"order_completed", plan.completed}};
   if (plan.optimum) {
     out["optimum"] = *plan.optimum;
     out["gap"] = plan.gap();
