@@ -113,15 +113,18 @@ HeuristicResult solveHeuristic(const RoomMdp& mdp) {
         if (s > current + 1e-12) order = candidate, current = s, improved = true;
       }
     }
-    for (int i = 0; i < m && !improved; ++i) {  // or-opt: move one room
-      for (int j = 0; j < m && !improved; ++j) {
-        if (i == j) continue;
-        std::vector<int> candidate = order;
-        const int room = candidate[i];
-        candidate.erase(candidate.begin() + i);
-        candidate.insert(candidate.begin() + j, room);
-        const double s = score(mdp, candidate);
-        if (s > current + 1e-12) order = candidate, current = s, improved = true;
+    // or-opt: move a stretch of one to three rooms elsewhere.
+    for (int len = 1; len <= 3 && !improved; ++len) {
+      for (int i = 0; i + len <= m && !improved; ++i) {
+        for (int j = 0; j + len <= m && !improved; ++j) {
+          if (i == j) continue;
+          std::vector<int> candidate = order;
+          const std::vector<int> stretch(candidate.begin() + i, candidate.begin() + i + len);
+          candidate.erase(candidate.begin() + i, candidate.begin() + i + len);
+          candidate.insert(candidate.begin() + j, stretch.begin(), stretch.end());
+          const double s = score(mdp, candidate);
+          if (s > current + 1e-12) order = candidate, current = s, improved = true;
+        }
       }
     }
     if (improved) ++result.improvements;

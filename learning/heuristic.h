@@ -6,8 +6,8 @@
 // MDP's discounted return. Construction: probability-weighted nearest neighbour (from the
 // current room, the unvisited room whose walk earns the most discounted reward, its own
 // and the rooms crossed). Improvement: 2-opt (reverse a stretch of the order) and or-opt
-// (move one room elsewhere) while either raises the return. Its gap to DP is measured
-// wherever DP is feasible (docs/learning.md).
+// (move a stretch of one to three rooms elsewhere) while either raises the return. Its gap
+// to DP is measured wherever DP is feasible (docs/learning.md).
 #pragma once
 
 #include <vector>

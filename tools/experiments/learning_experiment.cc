@@ -262,9 +262,9 @@ int convergence(const Options& o) {
 // (0.01, 0.15), the seed's constants with dist_factor 0.6.
 int heuristic(const Options& o) {
   auto csv = csvFile(o, "heuristic.csv");
-  csv << "case,rooms,optimum,heuristic,gap\n";
+  csv << "case,rooms,optimum,heuristic,gap,optimum_finishes\n";
   std::mt19937_64 rng(o.seed);
-  std::vector<double> gaps;
+  std::vector<double> gaps, looping_gaps;
   const int cases = o.trials;
   for (int c = 0; c < cases; ++c) {
     ml::RoomGraphSpec spec;
@@ -274,29 +274,42 @@ int heuristic(const Options& o) {
     for (int i = 1; i <= n; ++i) {
       spec.labels.push_back(i);
       spec.p.push_back(mb::uniform(rng, 0.01, 0.15));
-      if (i > 1) spec.edges.push_back({1 + static_cast<int>(mb::uniformIndex(rng, i - 1)), i, mb::uniform(rng, 1.0, 6.0)});
+      if (i > 1)
+        spec.edges.push_back(
+            {1 + static_cast<int>(mb::uniformIndex(rng, i - 1)), i, mb::uniform(rng, 1.0, 6.0)});
     }
     for (int extra = 0; extra < n / 4; ++extra) {
-      const int a = 1 + static_cast<int>(mb::uniformIndex(rng, n)), b = 1 + static_cast<int>(mb::uniformIndex(rng, n));
+      const int a = 1 + static_cast<int>(mb::uniformIndex(rng, n)),
+                b = 1 + static_cast<int>(mb::uniformIndex(rng, n));
       bool dup = a == b;
-      for (const auto& e : spec.edges) dup = dup || (e.a == a && e.b == b) || (e.a == b && e.b == a);
+      for (const auto& e : spec.edges)
+        dup = dup || (e.a == a && e.b == b) || (e.a == b && e.b == a);
       if (!dup) spec.edges.push_back({a, b, mb::uniform(rng, 1.0, 6.0)});
     }
     const ml::RoomMdp mdp(spec);
-    const double best = ml::DpSolution(mdp).startValue();
+    const ml::DpSolution dp(mdp);
+    const double best = dp.startValue();
+    const bool finishes = dp.policy().terminated;  // else the optimum loops: no tour reaches it
     const double h = ml::solveHeuristic(mdp).rollout.discounted_return;
     const double gap = std::max(0.0, (best - h) / std::abs(best));
-    gaps.push_back(gap);
-    csv << c << ',' << n << ',' << best << ',' << h << ',' << gap << '\n';
+    (finishes ? gaps : looping_gaps).push_back(gap);
+    csv << c << ',' << n << ',' << best << ',' << h << ',' << gap << ',' << finishes << '\n';
   }
   std::sort(gaps.begin(), gaps.end());
   double mean = 0.0;
   int optimal = 0;
   for (double g : gaps) mean += g / gaps.size(), optimal += g < 1e-9;
-  std::cout << "greedy 2-opt against DP on " << cases << " random buildings of 8-16 rooms: optimal in " << optimal
-            << ", mean gap " << std::setprecision(3) << 100.0 * mean << " %, 95th percentile "
-            << 100.0 * gaps[static_cast<std::size_t>(0.95 * (gaps.size() - 1))] << " %, worst " << 100.0 * gaps.back()
-            << " %\n";
+  double looping_mean = 0.0;
+  for (double g : looping_gaps) looping_mean += g / looping_gaps.size();
+  std::cout << looping_gaps.size() << " of " << cases
+            << " random buildings have an optimum that never visits every room (a tour cannot "
+               "reach it; mean gap "
+            << std::setprecision(3) << 100.0 * looping_mean << " %)\n";
+  std::cout << "greedy 2-opt against DP on the " << gaps.size()
+            << " others (8-16 rooms): optimal in " << optimal << ", mean gap "
+            << std::setprecision(3) << 100.0 * mean << " %, 95th percentile "
+            << 100.0 * gaps[static_cast<std::size_t>(0.95 * (gaps.size() - 1))] << " %, worst "
+            << 100.0 * gaps.back() << " %\n";
   return 0;
 }
 
