@@ -16,6 +16,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 
 #include "common/cli.h"
@@ -42,6 +43,10 @@ struct Options {
   bool json = false;
   bool diagnose = false;  // why each miss and false positive happened (stderr)
   int drive_steps = 900;
+  // Which parts to score (a subset saves time when tuning one detector): lines, lidar,
+  // camera, pairs, map.
+  std::set<std::string> parts{"lines", "lidar", "camera", "pairs", "map"};
+  bool scores(const std::string& part) const { return parts.count(part) > 0; }
 };
 
 // Counts of one seed at one σ; seeds add up.
@@ -352,16 +357,21 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
     if (!p) throw std::runtime_error("no free space in the world");
     const Pose2D pose{p->x(), p->y(), wrapAngle(2 * M_PI * u(rng))};
     const auto marbles = placeMarbles(world, free, rng, pose, 4);
-    const PoseData data = renderPose(world, marbles, pose, lidar, camera, seed * 1000003 + i);
+    const PoseData data =
+        renderPose(world, marbles, pose, lidar, camera, seed * 1000003 + i, o.scores("camera"));
     Pipeline pipeline(config);  // fresh: each pose is scored alone
     const ScanResult result = pipeline.processScan(0, data.scan, pose);
     counts.sigma_estimate.push_back(result.noise_sigma);
-    scoreLinesAt(world, pipeline, data, pose, result, o.diagnose, &counts);
-    scoreLidarAt(world, free, marbles, data, pose, result, corners, config.lidar, o.diagnose,
-                 &counts);
-    const auto found = pipeline.processFrame(0, toFrame(camera, data.image), pose);
-    scoreCameraAt(marbles, data, pose, found, camera, o.diagnose, &counts);
-    if (pictures && i < 3) {
+    if (o.scores("lines")) scoreLinesAt(world, pipeline, data, pose, result, o.diagnose, &counts);
+    if (o.scores("lidar"))
+      scoreLidarAt(world, free, marbles, data, pose, result, corners, config.lidar, o.diagnose,
+                   &counts);
+    std::vector<CameraMarble> found;
+    if (o.scores("camera")) {
+      found = pipeline.processFrame(0, toFrame(camera, data.image), pose);
+      scoreCameraAt(marbles, data, pose, found, camera, o.diagnose, &counts);
+    }
+    if (pictures && i < 3 && o.scores("camera")) {
       const std::string stem = o.out_dir + "/example" + std::to_string(i) + "_" + sigma_mm;
       drawScanPicture(world, pose, data.scan, result.lines, result.marbles, marbles,
                       stem + "_scan.png");
@@ -369,11 +379,13 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
     }
   }
   std::mt19937_64 pair_rng(seed + 7);
-  scorePairs(world, free, config, pair_rng, std::max(50, o.poses / 2), &counts,
-             pictures ? o.out_dir + "/pair" : "");
+  if (o.scores("pairs"))
+    scorePairs(world, free, config, pair_rng, std::max(50, o.poses / 2), &counts,
+               pictures ? o.out_dir + "/pair" : "");
   std::mt19937_64 drive_rng(seed + 11);
-  scoreMap(world, free, config, noise, drive_rng, o.drive_steps, &counts,
-           pictures ? o.out_dir + "/map_sigma" + sigma_mm + ".png" : "");
+  if (o.scores("map"))
+    scoreMap(world, free, config, noise, drive_rng, o.drive_steps, &counts,
+             pictures ? o.out_dir + "/map_sigma" + sigma_mm + ".png" : "");
   return counts;
 }
 
@@ -482,6 +494,10 @@ int main(int argc, char** argv) {
   app.add_option("--noise", o.noises, "true lidar noise sigmas, m")->delimiter(',');
   app.add_option("--out", o.out_dir, "output folder for CSV and PNGs");
   app.add_option("--drive-steps", o.drive_steps, "scans of the scripted drive for the map");
+  app.add_option("--parts", o.parts,
+                 "parts to score, comma-separated (default all): lines, lidar, camera, pairs, map")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"lines", "lidar", "camera", "pairs", "map"}));
   app.add_flag("--json", o.json, "print one JSON object per metric (with its unit)");
   app.add_flag("--diagnose", o.diagnose,
                "log every missed marble / false detection / false line to stderr");

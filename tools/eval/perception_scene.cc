@@ -86,7 +86,7 @@ CameraFrame toFrame(const sim::CameraConfig& c, const sim::RgbImage& image) {
 
 PoseData renderPose(const World& world, const std::vector<sim::SceneMarble>& marbles,
                     const Pose2D& pose, const sim::LidarConfig& lidar,
-                    const sim::CameraConfig& camera, std::uint64_t noise_seed) {
+                    const sim::CameraConfig& camera, std::uint64_t noise_seed, bool render_camera) {
   PoseData d;
   const sim::Scene scene = sceneOf(world, marbles);
   std::mt19937_64 noise_rng(noise_seed);
@@ -111,6 +111,7 @@ PoseData renderPose(const World& world, const std::vector<sim::SceneMarble>& mar
     truth.push_back({m.id, m.position, std::sqrt(std::max(0.0, m.radius * m.radius - dz * dz))});
   }
   d.hits = classifyHits(world.grid, hits, truth);
+  if (!render_camera) return d;
 
   sim::CameraTruth camera_truth;
   sim::renderCamera(scene, pose, camera, &d.image, &camera_truth);

@@ -44,7 +44,8 @@ std::vector<sim::SceneMarble> placeMarbles(const World& world, const FreeSpace& 
 sim::Scene sceneOf(const World& world, const std::vector<sim::SceneMarble>& marbles);
 CameraFrame toFrame(const sim::CameraConfig& camera, const sim::RgbImage& image);
 
-// One pose's sensor data and what its noise-free sweep and the renderer saw.
+// One pose's sensor data and what its noise-free sweep and the renderer saw; without
+// `render_camera` the image stays empty (the lidar draws do not depend on it).
 struct PoseData {
   Scan scan;  // with noise
   HitTruth hits;
@@ -53,6 +54,7 @@ struct PoseData {
 };
 PoseData renderPose(const World& world, const std::vector<sim::SceneMarble>& marbles,
                     const Pose2D& pose, const sim::LidarConfig& lidar,
-                    const sim::CameraConfig& camera, std::uint64_t noise_seed);
+                    const sim::CameraConfig& camera, std::uint64_t noise_seed,
+                    bool render_camera = true);
 
 }  // namespace marblebot::perception::eval
