@@ -1,9 +1,45 @@
 #include "perception/circle_fit.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace marblebot::perception {
+namespace {
+
+// Solves the symmetric positive semi-definite system a x = b by Cholesky, written out for
+// 3 × 3 (the Kåsa and Gauss–Newton normal equations, solved thousands of times a sweep,
+// where Eigen's general LDLT with pivoting costs more than the rest of the fit); false
+// when a pivot vanishes (relative to the largest diagonal entry) or x is not finite.
+bool solveSymmetric3(const Eigen::Matrix3d& a, const Eigen::Vector3d& b, Eigen::Vector3d* x) {
+  const double scale = std::max({a(0, 0), a(1, 1), a(2, 2)});
+  const double tiny = 1e-12 * scale;
+  const double d0 = a(0, 0);
+  if (!(d0 > tiny)) return false;
+  const double l10 = a(1, 0) / d0, l20 = a(2, 0) / d0;
+  const double d1 = a(1, 1) - l10 * a(1, 0);
+  if (!(d1 > tiny)) return false;
+  const double l21 = (a(2, 1) - l20 * a(1, 0)) / d1;
+  const double d2 = a(2, 2) - l20 * a(2, 0) - l21 * l21 * d1;
+  if (!(d2 > tiny)) return false;
+  // L D Lᵀ x = b: forward, diagonal, backward.
+  const double y0 = b(0), y1 = b(1) - l10 * y0, y2 = b(2) - l20 * y0 - l21 * y1;
+  (*x)(2) = y2 / d2;
+  (*x)(1) = y1 / d1 - l21 * (*x)(2);
+  (*x)(0) = y0 / d0 - l10 * (*x)(1) - l20 * (*x)(2);
+  return x->allFinite();
+}
+
+// The same for 2 × 2 (the fixed-radius fit).
+bool solveSymmetric2(const Eigen::Matrix2d& a, const Eigen::Vector2d& b, Eigen::Vector2d* x) {
+  const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+  if (!(det > 1e-12 * std::max(a(0, 0), a(1, 1)) * std::max(a(0, 0), a(1, 1)))) return false;
+  (*x)(0) = (a(1, 1) * b(0) - a(0, 1) * b(1)) / det;
+  (*x)(1) = (a(0, 0) * b(1) - a(1, 0) * b(0)) / det;
+  return x->allFinite();
+}
+
+}  // namespace
 
 std::optional<Circle> fitCircleKasa(std::span<const Vec2> points) {
   if (points.size() < 3) return std::nullopt;
@@ -27,14 +63,13 @@ std::optional<Circle> fitCircleKasa(std::span<const Vec2> points) {
 }
 
 std::optional<Circle> solveKasaNormalEquations(const Eigen::Matrix3d& a, const Eigen::Vector3d& b,
-                                               const Vec2& origin) {
-  // Collinear points make `a` singular; LDLT would still return a finite least-squares
-  // answer (a huge, meaningless circle), so a vanishing pivot is a degenerate fit.
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(a);
-  const Eigen::Vector3d pivots = ldlt.vectorD().cwiseAbs();
-  if (!(pivots.minCoeff() > 1e-12 * pivots.maxCoeff())) return std::nullopt;
-  const Eigen::Vector3d sol = ldlt.solve(b);
-  if (!sol.allFinite()) return std::nullopt;
+                                               const Vec2& origin, Eigen::Vector3d* solution) {
+  if (solution) solution->setZero();
+  // Collinear points make `a` singular; a least-squares solver would still return a
+  // finite answer (a huge, meaningless circle), so a vanishing pivot is a degenerate fit.
+  Eigen::Vector3d sol;
+  if (!solveSymmetric3(a, b, &sol)) return std::nullopt;
+  if (solution) *solution = sol;
   const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
   const double r2 = centre.squaredNorm() - sol(2);
   if (!(r2 > 0.0)) return std::nullopt;
@@ -74,12 +109,12 @@ Circle refineCircle(std::span<const Vec2> points, Circle start, double fixed_rad
     }
     Eigen::Vector3d step = Eigen::Vector3d::Zero();
     if (fixed) {
-      const Eigen::Vector2d s2 = jtj.topLeftCorner<2, 2>().ldlt().solve(jte.head<2>());
+      Eigen::Vector2d s2;
+      if (!solveSymmetric2(jtj.topLeftCorner<2, 2>(), jte.head<2>(), &s2)) break;
       step.head<2>() = s2;
-    } else {
-      step = jtj.ldlt().solve(jte);
+    } else if (!solveSymmetric3(jtj, jte, &step)) {
+      break;
     }
-    if (!step.allFinite()) break;
     c.centre -= step.head<2>();
     if (!fixed) c.radius -= step(2);
     if (step.norm() < 1e-7) break;

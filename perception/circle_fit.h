@@ -19,8 +19,10 @@ struct Circle {
 
 // Solves Kåsa's normal equations a·[D E F]ᵀ = b (point coordinates taken relative to
 // `origin`) for the circle, in world coordinates; nullopt when degenerate. rms is left 0.
+// `solution`, when given, receives [D E F] (zero when degenerate).
 std::optional<Circle> solveKasaNormalEquations(const Eigen::Matrix3d& a, const Eigen::Vector3d& b,
-                                               const Vec2& origin);
+                                               const Vec2& origin,
+                                               Eigen::Vector3d* solution = nullptr);
 
 // Kåsa fit; nullopt for fewer than 3 points or collinear points.
 std::optional<Circle> fitCircleKasa(std::span<const Vec2> points);

@@ -17,6 +17,7 @@ struct Candidate {
   std::size_t end = 0;
   Circle fixed;  // centre from the fixed-radius fit
   double free_radius = 0.0;
+  double circle_sigma2 = 0.0;  // the fixed-radius fit's residual variance per degree of freedom
 };
 
 // SSE of the best two-line model (split at the point farthest from the chord), per
@@ -49,8 +50,9 @@ double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
 }
 
 // Running sums over a segment for Kåsa fits of any window in O(1): the normal equations
-// of x² + y² + D x + E y + F = 0 need Σx, Σy, Σx², Σxy, Σy², Σxz, Σyz, Σz (z = x² + y²).
-// Coordinates are relative to the segment's first point, so the sums stay well scaled.
+// of x² + y² + D x + E y + F = 0 need Σx, Σy, Σx², Σxy, Σy², Σxz, Σyz, Σz (z = x² + y²),
+// and Σz² gives the fit's algebraic residual. Coordinates are relative to the segment's
+// first point, so the sums stay well scaled.
 class KasaSums {
  public:
   explicit KasaSums(std::span<const Vec2> points)
@@ -60,25 +62,63 @@ class KasaSums {
       const Vec2 d = points[i] - origin_;
       const double x = d.x(), y = d.y(), z = x * x + y * y;
       Row r;
-      r << x, y, x * x, x * y, y * y, x * z, y * z, z;
+      r << x, y, x * x, x * y, y * y, x * z, y * z, z, z * z;
       prefix_[i + 1] = prefix_[i] + r;
     }
   }
-  // The Kåsa circle of points [begin, end), or nullopt when degenerate.
-  std::optional<Circle> fit(std::size_t begin, std::size_t end) const {
+  // The Kåsa circle of points [begin, end), or nullopt when degenerate; `algebraic_rms`
+  // gets the RMS of x² + y² + D x + E y + F over the points.
+  std::optional<Circle> fit(std::size_t begin, std::size_t end, double* algebraic_rms) const {
     const Row s = prefix_[end] - prefix_[begin];
     const double n = static_cast<double>(end - begin);
     Eigen::Matrix3d a;
     a << s(2), s(3), s(0), s(3), s(4), s(1), s(0), s(1), n;
     const Eigen::Vector3d b(-s(5), -s(6), -s(7));
-    return solveKasaNormalEquations(a, b, origin_);
+    Eigen::Vector3d solution;
+    auto circle = solveKasaNormalEquations(a, b, origin_, &solution);
+    // Least squares: min Σ(z + D x + E y + F)² = Σz² − solutionᵀ b.
+    *algebraic_rms = std::sqrt(std::max(0.0, s(8) - solution.dot(b)) / n);
+    return circle;
   }
 
  private:
-  using Row = Eigen::Matrix<double, 8, 1>;
+  using Row = Eigen::Matrix<double, 9, 1>;
   Vec2 origin_;
   std::vector<Row> prefix_;
 };
+
+// A lower bound on the RMS of any circle of radius `radius` through the points, from the
+// Kåsa fit's algebraic RMS `a` (exact, no approximation): Kåsa minimises the algebraic
+// residual (d − r)(d + r) over all circles, so for the circle of radius r that fits best
+// geometrically, with residuals e_i = d_i − r, RMS e and |e_i| ≤ √n · RMS e,
+//   a² ≤ mean(e_i² (2r + e_i)²) ≤ RMS e² (2r + √n RMS e)².
+// So RMS e ≥ the root of x (2r + √n x) = a. A window whose bound exceeds the allowed RMS
+// fails the RMS test of the fixed-radius fit, and is dropped before any refinement.
+double circleRmsLowerBound(double a, double radius, std::size_t n) {
+  const double k = std::sqrt(static_cast<double>(n));
+  return (-2.0 * radius + std::sqrt(4.0 * radius * radius + 4.0 * k * a)) / (2.0 * k);
+}
+
+// The chord screen, O(1) and before any fit: for a point P on a circle of radius R
+// through A and B, its distance from the chord AB is h = |PA| |PB| / (2R) (the triangle's
+// area two ways). With A, B the window's ends and P its middle point, a marble arc (R
+// within the Kåsa screen's band, bulging towards the sensor) has h in
+// [|PA||PB| / 2Rmax, |PA||PB| / 2Rmin], give or take the noise of three points. Straight
+// walls (h ≈ 0 over a long chord), arcs curving away (room corners seen from inside) and
+// tight bends are dropped here. What it can miss: an arc whose middle point is more
+// than `slack` off, which the fits would then have had to accept despite it.
+bool chordFits(const Vec2& a, const Vec2& p, const Vec2& b, const Vec2& sensor, double r_min,
+               double r_max, double slack) {
+  const Vec2 chord = b - a;
+  const double length = chord.norm();
+  if (length < 1e-9) return false;
+  // Signed distance of P from the chord, positive on the sensor's side.
+  const Vec2 normal = Vec2(-chord.y(), chord.x()) / length;
+  const double side = normal.dot(sensor - a) >= 0.0 ? 1.0 : -1.0;
+  const double h = side * normal.dot(p - a);
+  const double product = (p - a).norm() * (p - b).norm();
+  return h >= product / (2.0 * r_max) - slack && h <= product / (2.0 * r_min) + slack;
+}
 
 // Fits one window and applies every acceptance test; nullopt when it is no marble arc.
 // `kasa` is the window's algebraic fit when the caller has it already.
@@ -130,31 +170,42 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   Candidate c;
   c.fixed = fixed;
   c.free_radius = free.radius;
+  c.circle_sigma2 = circle_sigma2;
   return c;
 }
 
 // A marble stops every beam that crosses it. A beam outside the window whose ray passes
-// well inside the fitted circle but returns from behind it saw through the "marble": a
-// wall corner fitted by a circle does this (its walls recede faster than a circle's
-// flanks), so do flat walls bent by noise. Grazing rays (within `margin` of the edge)
-// are not judged: the fitted centre is only known to a few centimetres.
+// well inside the fitted circle but returns from behind it, or does not return at all
+// (`open_angles`: the beams with no return), saw through the "marble": a wall corner
+// fitted by a circle does this (its walls recede faster than a circle's flanks), so do
+// flat walls bent by noise and the end of a wall seen against open space. Grazing rays
+// (within `margin` of the edge) are not judged: the fitted centre is only known to a few
+// centimetres. Returns in front of the circle are not judged either: in a grid world a
+// marble is often hidden in part by the end of a wall it touches, with no range jump.
 bool seenThrough(const std::vector<Segment>& segments, std::size_t segment, std::size_t begin,
                  std::size_t end, const Vec2& centre, const Vec2& sensor,
-                 const LidarMarbleConfig& config) {
+                 std::span<const double> open_angles, const LidarMarbleConfig& config) {
   const double section = config.sectionRadius();
   const double margin = 0.5 * config.look_through_base + config.noise_sigma;
   const double tolerance = config.look_through_base + 3.0 * config.noise_sigma;
   const Vec2 oc = centre - sensor;
+  // The depth at which a ray at `angle` enters the circle, or nullopt for a grazing ray.
+  auto entry = [&](const Vec2& ray) -> std::optional<double> {
+    const double along = oc.dot(ray);
+    const double perp2 = oc.squaredNorm() - along * along;
+    if (along <= 0.0 || perp2 > (section - margin) * (section - margin)) return std::nullopt;
+    return along - std::sqrt(section * section - perp2);
+  };
+  for (double angle : open_angles)
+    if (entry(Vec2(std::cos(angle), std::sin(angle)))) return true;
   for (std::size_t s = 0; s < segments.size(); ++s) {
     for (std::size_t i = 0; i < segments[s].size(); ++i) {
       if (s == segment && i >= begin && i < end) continue;
       const ScanPoint& p = segments[s][i];
-      const Vec2 ray(std::cos(p.angle), std::sin(p.angle));
-      const double along = oc.dot(ray);
-      const double perp2 = oc.squaredNorm() - along * along;
-      if (along <= 0.0 || perp2 > (section - margin) * (section - margin)) continue;
-      const double entry = along - std::sqrt(section * section - perp2);
-      if (p.range > entry + tolerance) return true;
+      if (!(p.range > 0.0)) continue;
+      // The beam's direction from its point (no trigonometry: this loop runs per candidate).
+      const auto depth = entry((p.robot - sensor) / p.range);
+      if (depth && p.range > *depth + tolerance) return true;
     }
   }
   return false;
@@ -178,7 +229,8 @@ double LidarMarbleConfig::sectionRadius() const {
 
 std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
                                             const Vec2& sensor_in_robot, const Pose2D& robot,
-                                            const LidarMarbleConfig& config) {
+                                            const LidarMarbleConfig& config,
+                                            std::span<const double> open_angles) {
   const double section = config.sectionRadius();
   const double max_chord = 2.0 * section * 1.15;
   const std::size_t min_points = static_cast<std::size_t>(std::max(3, config.min_points));
@@ -190,18 +242,27 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
     const std::size_t n = points.size();
     const KasaSums sums(points);
     const double kasa_tolerance = 2.0 * config.radius_tolerance * section;
+    const double r_min = section - kasa_tolerance, r_max = section + kasa_tolerance;
+    const double chord_slack = 0.01 + 5.0 * config.noise_sigma;
     for (std::size_t i = 0; i + min_points <= n; ++i) {
       if ((points[i] - sensor_in_robot).norm() > config.max_range) continue;
       std::size_t end = i + 1;
       while (end < n && (points[end] - points[i]).norm() <= max_chord) ++end;
       // The longest window from i that is a marble arc.
       for (std::size_t e = end; e >= i + min_points; --e) {
-        // The O(1) algebraic fit screens out almost every window before any refinement.
-        const auto kasa = sums.fit(i, e);
+        // O(1) screens first (chord, then the algebraic fit and its residual bound): they
+        // drop almost every window before any refinement.
+        if (!chordFits(points[i], points[(i + e - 1) / 2], points[e - 1], sensor_in_robot, r_min,
+                       r_max, chord_slack))
+          continue;
+        double algebraic_rms = 0.0;
+        const auto kasa = sums.fit(i, e, &algebraic_rms);
         if (!kasa || std::abs(kasa->radius - section) > kasa_tolerance) continue;
+        if (circleRmsLowerBound(algebraic_rms, section, e - i) > config.allowedRms()) continue;
         const auto window = std::span<const Vec2>(points).subspan(i, e - i);
         auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa);
-        if (c && !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, config)) {
+        if (c && !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, open_angles,
+                              config)) {
           c->segment = s;
           c->begin = i;
           c->end = e;

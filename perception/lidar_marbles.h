@@ -12,7 +12,8 @@
 //  - a circle explains the points clearly better than a straight line, and
 //  - the arc spans enough angle around the centre (a flat piece of wall is no arc), and
 //  - no other beam of the sweep sees through the circle (crosses it well inside its edge
-//    and returns from behind it), which rejects wall corners the tests above let pass.
+//    and returns from behind it, or not at all), which rejects wall corners the tests
+//    above let pass.
 // Windows are grown from each start to the longest that passes, then the best
 // non-overlapping windows win. A marble touching a wall is found because the window that
 // covers just the arc passes, whatever the wall beside it does.
@@ -38,7 +39,10 @@ struct LidarMarbleConfig {
   double min_line_sigmas = 1.5;    // ... and a line must miss the points by this many σ (RMS)
   double look_through_base =
       0.02;  // m: look-through depth (+ 3σ); rays within half of it + σ of the edge are not judged
-  int min_points = 5;       // four noisy points cannot tell a far corner from an arc
+  double wall_cut_base =
+      0.03;            // m: a straight run beside the arc is a wall within this + 1.5σ (RMS), and
+                       // cuts the circle when its line passes this + 2σ inside the section radius
+  int min_points = 5;  // four noisy points cannot tell a far corner from an arc
   double max_range = 10.0;  // m, from the sensor
 
   double sectionRadius() const;
@@ -58,10 +62,12 @@ struct LidarMarble {
   int npoints = 0;
 };
 
-// Marbles found in the segments; `robot` is the robot pose in the world.
+// Marbles found in the segments; `robot` is the robot pose in the world; `open_angles`
+// are the sensor-frame angles of the sweep's beams with no return (see noReturnAngles).
 std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
                                             const Vec2& sensor_in_robot, const Pose2D& robot,
-                                            const LidarMarbleConfig& config);
+                                            const LidarMarbleConfig& config,
+                                            std::span<const double> open_angles = {});
 
 // Which acceptance test a window of points (robot frame) fails, or "accepted"; for the
 // evaluation's diagnostics.

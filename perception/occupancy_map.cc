@@ -1,5 +1,6 @@
 #include "perception/occupancy_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,7 @@ namespace marblebot::perception {
 OccupancyMap::OccupancyMap(OccupancyConfig config)
     : config_(config),
       cells_(static_cast<std::size_t>(config.width) * config.height, 0.0f),
-      seen_(cells_.size(), false) {}
+      seen_(cells_.size(), 0) {}
 
 bool OccupancyMap::cellOf(const Vec2& world, int* col, int* row) const {
   const Vec2 rel = (world - config_.origin) / config_.resolution;
@@ -26,27 +27,29 @@ Vec2 OccupancyMap::cellCentre(int col, int row) const {
   return config_.origin + config_.resolution * Vec2(col + 0.5, row + 0.5);
 }
 
-void OccupancyMap::update(int col, int row, double delta) {
-  if (col < 0 || row < 0 || col >= config_.width || row >= config_.height) return;
-  float& l = cells_[index(col, row)];
-  l = static_cast<float>(std::clamp(l + delta, -config_.clamp, config_.clamp));
-  seen_[index(col, row)] = true;
+void OccupancyMap::update(std::size_t cell, double delta) {
+  cells_[cell] =
+      static_cast<float>(std::clamp(cells_[cell] + delta, -config_.clamp, config_.clamp));
+  seen_[cell] = 1;
 }
 
 // Walks the cells from `from` to `to` (Amanatides–Woo), clearing all but the last, which
-// is marked occupied when the beam hit something there.
+// is marked occupied when the beam hit something there. The map is a rectangle, so a beam
+// with both ends inside it stays inside: only beams that leave it check each cell.
 void OccupancyMap::traceBeam(const Vec2& from, const Vec2& to, bool hit) {
   const Vec2 a = (from - config_.origin) / config_.resolution;
   const Vec2 b = (to - config_.origin) / config_.resolution;
   const int end_col = static_cast<int>(std::floor(b.x()));
   const int end_row = static_cast<int>(std::floor(b.y()));
   GridRay ray(a, b - a, 1.0);
+  const bool contained = inside(ray.col(), ray.row()) && inside(end_col, end_row);
   const int max_steps = std::abs(end_col - ray.col()) + std::abs(end_row - ray.row()) + 2;
   for (int i = 0; i < max_steps && !(ray.col() == end_col && ray.row() == end_row); ++i) {
-    update(ray.col(), ray.row(), config_.miss);
+    if (contained || inside(ray.col(), ray.row()))
+      update(index(ray.col(), ray.row()), config_.miss);
     ray.step();
   }
-  update(end_col, end_row, hit ? config_.hit : config_.miss);
+  if (inside(end_col, end_row)) update(index(end_col, end_row), hit ? config_.hit : config_.miss);
 }
 
 void OccupancyMap::integrate(const Scan& scan, const Pose2D& robot, const std::vector<bool>& skip) {

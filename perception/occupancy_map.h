@@ -56,12 +56,15 @@ class OccupancyMap {
   std::size_t index(int col, int row) const {
     return static_cast<std::size_t>(row) * config_.width + col;
   }
-  void update(int col, int row, double delta);
+  bool inside(int col, int row) const {
+    return col >= 0 && row >= 0 && col < config_.width && row < config_.height;
+  }
+  void update(std::size_t cell, double delta);
   void traceBeam(const Vec2& from, const Vec2& to, bool hit);
 
   OccupancyConfig config_;
   std::vector<float> cells_;
-  std::vector<bool> seen_;
+  std::vector<std::uint8_t> seen_;  // bytes, not vector<bool>: the inner loop writes them
 };
 
 }  // namespace marblebot::perception

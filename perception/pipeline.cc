@@ -103,7 +103,7 @@ ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose
   LidarMarbleConfig lidar = config_.lidar;
   lidar.beam_height = scan.mount_height;
   lidar.noise_sigma = result.noise_sigma;
-  result.marbles = detectLidarMarbles(segments, scan.mount, robot, lidar);
+  result.marbles = detectLidarMarbles(segments, scan.mount, robot, lidar, noReturnAngles(scan));
 
   // Marble arcs are no walls: lines and the map leave their beams out.
   std::vector<bool> on_marble(scan.ranges.size(), false);

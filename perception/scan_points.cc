@@ -22,6 +22,16 @@ std::vector<ScanPoint> scanPoints(const Scan& scan, const Pose2D& robot) {
   return points;
 }
 
+std::vector<double> noReturnAngles(const Scan& scan) {
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double range = scan.ranges[i];
+    if (range > scan.range_max)  // false for NaN; true for +inf
+      angles.push_back(scan.angle_min + scan.angle_increment * static_cast<double>(i));
+  }
+  return angles;
+}
+
 std::vector<Segment> splitSegments(const std::vector<ScanPoint>& points, double angle_increment,
                                    const SegmentConfig& config) {
   std::vector<Segment> segments;

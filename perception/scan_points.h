@@ -34,6 +34,10 @@ struct SegmentConfig {
 // only when finite, i.e. a real return).
 std::vector<ScanPoint> scanPoints(const Scan& scan, const Pose2D& robot);
 
+// Sensor-frame angles of the beams that saw nothing: +inf or beyond range_max (an open
+// view up to range_max). NaN (no reading) and readings below range_min say nothing.
+std::vector<double> noReturnAngles(const Scan& scan);
+
 // Splits ordered points at angle gaps (dropped beams) and range jumps.
 std::vector<Segment> splitSegments(const std::vector<ScanPoint>& points, double angle_increment,
                                    const SegmentConfig& config = {});

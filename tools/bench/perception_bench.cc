@@ -28,6 +28,7 @@ struct Data {
   World world;
   std::vector<Scan> scans;
   std::vector<std::vector<Segment>> segments;
+  std::vector<std::vector<double>> open_angles;  // beams with no return, per scan
   std::vector<sim::RgbImage> images;
   std::vector<Pose2D> poses;
   sim::CameraConfig camera;
@@ -66,6 +67,7 @@ const Data& data() {
       scan.mount = Vec2(lidar.mount_x, 0.0);
       scan.ranges = ranges;
       out.segments.push_back(splitSegments(scanPoints(scan, pose), scan.angle_increment));
+      out.open_angles.push_back(noReturnAngles(scan));
       out.scans.push_back(std::move(scan));
       sim::RgbImage image;
       sim::renderCamera(scene, pose, out.camera, &image);
@@ -124,7 +126,8 @@ void BM_LidarMarbles(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % d.segments.size();
-    auto marbles = detectLidarMarbles(d.segments[k], d.scans[k].mount, d.poses[k], config);
+    auto marbles =
+        detectLidarMarbles(d.segments[k], d.scans[k].mount, d.poses[k], config, d.open_angles[k]);
     benchmark::DoNotOptimize(marbles);
   }
   state.SetItemsProcessed(state.iterations());

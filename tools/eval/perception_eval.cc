@@ -132,6 +132,26 @@ void scoreLinesAt(const World& world, const Pipeline& pipeline, const PoseData& 
   }
 }
 
+// For a false detection: the beams of its arc and three either side, each with its range,
+// its distance from the fitted circle, and where its ray would enter the circle.
+void printBeamsAround(const Scan& scan, const LidarMarble& m, const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const Vec2 oc = m.robot - scan.mount;
+  for (int b = std::max(0, m.first_beam - 3);
+       b <= std::min<int>(int(scan.ranges.size()) - 1, m.last_beam + 3); ++b) {
+    const double angle = scan.angle_min + scan.angle_increment * b;
+    const Vec2 ray(std::cos(angle), std::sin(angle));
+    const double r = scan.ranges[std::size_t(b)];
+    const double along = oc.dot(ray),
+                 perp = std::sqrt(std::max(0.0, oc.squaredNorm() - along * along));
+    const double entry = perp < section ? along - std::sqrt(section * section - perp * perp) : NAN;
+    const Vec2 p = scan.mount + r * ray;
+    std::cerr << "   beam " << b << (b >= m.first_beam && b <= m.last_beam ? " *" : "  ")
+              << " range " << r << " resid " << (p - m.robot).norm() - section << " perp " << perp
+              << " entry " << entry << "\n";
+  }
+}
+
 void scoreLidarAt(const World& world, const FreeSpace& free,
                   const std::vector<sim::SceneMarble>& marbles, const PoseData& data,
                   const Pose2D& pose, const ScanResult& result, const std::vector<Vec2>& corners,
@@ -163,9 +183,11 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
       std::vector<Vec2> arc;
       for (const ScanPoint& p : scanPoints(data.scan, pose))
         if (std::abs((p.world - m.position).norm() - 0.49) < 0.1) arc.push_back(p.robot);
-      std::cerr << "lidar miss: range " << (m.position - pose.position()).norm() << " beams " << n
-                << " at_wall " << at_wall << " points " << arc.size() << ": "
-                << explainArc(arc, data.scan.mount, config) << "\n";
+      const Vec2 rb = toParent(inverse(pose), m.position);
+      std::cerr << "lidar miss at " << rb.x() << " " << rb.y() << ": range "
+                << (m.position - pose.position()).norm() << " beams " << n << " at_wall " << at_wall
+                << " points " << arc.size() << ": " << explainArc(arc, data.scan.mount, config)
+                << "\n";
     }
   }
   for (std::size_t d = 0; d < result.marbles.size(); ++d) {
@@ -176,9 +198,11 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
     counts->lidar_corner += corner < kCornerRadius;
     if (diagnose) {
       const auto& m = result.marbles[d];
-      std::cerr << "lidar FP: range " << m.range << " n " << m.npoints << " rms " << m.rms
-                << " radius " << m.section_radius << " corner " << corner << " sigma "
-                << result.noise_sigma << "\n";
+      std::cerr << "lidar FP at " << m.robot.x() << " " << m.robot.y() << ": range " << m.range
+                << " n " << m.npoints << " rms " << m.rms << " radius " << m.section_radius
+                << " corner " << corner << " sigma " << result.noise_sigma << " beams "
+                << m.first_beam << "-" << m.last_beam << "\n";
+      printBeamsAround(data.scan, m, config);
     }
   }
   (void)world;
