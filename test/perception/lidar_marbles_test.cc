@@ -119,6 +119,26 @@ TEST(LidarMarbles, NoisyMarblesStillFound) {
   }
 }
 
+// A marble stops every beam that crosses it: a beam with no return through the middle of
+// the arc's circle (a wall end seen against open space fitted by a circle) rejects it; an
+// open beam beside the circle, or grazing its edge, does not.
+TEST(LidarMarbles, AnOpenBeamThroughTheCircleRejectsIt) {
+  const Vec2 centre(3.0, 0.5);
+  SyntheticWorld world{{}, {{centre, kSection}}};
+  const Scan scan = makeScan(world, Pose2D{});
+  LidarMarbleConfig config;
+  config.noise_sigma = 0.005;
+  const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+  const Vec2 to_centre = centre - scan.mount;
+  const double through = std::atan2(to_centre.y(), to_centre.x());
+  const double edge = through + std::asin((kSection - 0.01) / to_centre.norm());
+  EXPECT_EQ(detectLidarMarbles(segments, scan.mount, Pose2D{}, config).size(), 1u);
+  const std::vector<double> beside{1.0, -0.5, edge};
+  EXPECT_EQ(detectLidarMarbles(segments, scan.mount, Pose2D{}, config, beside).size(), 1u);
+  const std::vector<double> across{1.0, through};
+  EXPECT_TRUE(detectLidarMarbles(segments, scan.mount, Pose2D{}, config, across).empty());
+}
+
 TEST(LidarMarbles, TwoMarblesSideBySide) {
   const Vec2 a(3.0, kSection), b(3.0, -kSection);
   SyntheticWorld world{{}, {{a, kSection}, {b, kSection}}};

@@ -76,6 +76,19 @@ TEST(OccupancyMap, WritesMapServerPngAndYaml) {
   std::filesystem::remove_all(dir);
 }
 
+// Beams that leave the map update only the cells inside it: a cell index past the east
+// edge must not wrap into the next row's west end (which no beam from here reaches).
+TEST(OccupancyMap, BeamsLeavingTheMapTouchOnlyCellsInside) {
+  OccupancyMap map(smallGrid());
+  const Pose2D robot{4.5, 0.0, 0.0};  // 0.5 m from the east edge, looking east, open view
+  map.integrate(makeScan({}, robot), robot);
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(4.85, 0.05), &col, &row));
+  EXPECT_TRUE(map.known(col, row));  // the beams do clear the cells before the edge
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < 20; ++c) EXPECT_FALSE(map.known(c, r)) << c << " " << r;
+}
+
 TEST(OccupancyMap, NoReturnBeamsClearToMaxRange) {
   OccupancyMap map(smallGrid());
   const Scan scan = makeScan({}, Pose2D{});

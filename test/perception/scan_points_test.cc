@@ -28,6 +28,21 @@ TEST(ScanPoints, DropsNoReturnsAndNonFinite) {
   EXPECT_EQ(points[1].beam, 5);
 }
 
+// The beams that saw nothing: +inf and readings beyond range_max; NaN (no reading) and a
+// reading below range_min are not an open view.
+TEST(ScanPoints, NoReturnAnglesAreTheOpenBeams) {
+  Scan scan;
+  scan.angle_min = -0.1;
+  scan.angle_increment = 0.1;
+  scan.range_min = 0.1;
+  scan.range_max = 10;
+  scan.ranges = {1.0f, std::numeric_limits<float>::infinity(), std::nanf(""), 0.05f, 11.0f, 10.0f};
+  const auto angles = noReturnAngles(scan);
+  ASSERT_EQ(angles.size(), 2u);
+  EXPECT_NEAR(angles[0], 0.0, 1e-12);
+  EXPECT_NEAR(angles[1], 0.3, 1e-12);
+}
+
 TEST(ScanPoints, RobotAndWorldFrames) {
   Scan scan;
   scan.angle_min = std::numbers::pi / 2;  // one beam straight left
