@@ -1,8 +1,11 @@
 // Marbles in a lidar sweep. A marble is a sphere resting on the floor; the scan plane cuts
 // it in a circle of the section radius sqrt(R² − (h − R)²) (R = 0.5 m, h = 0.4 m ⇒ 0.49 m).
 // For every window of consecutive points inside a segment whose chord fits the section,
-// the arc is fitted (Kåsa, then Gauss–Newton with the radius held at the section radius)
-// and accepted only when
+// O(1) screens come first (the chord test h = |PA||PB| / 2R on its ends and middle point,
+// the Kåsa fit from running sums, and an exact lower bound on the RMS of any circle of the
+// section radius from Kåsa's algebraic residual; see lidar_marbles.cc), then the arc is
+// fitted (Gauss–Newton, free radius, then the radius held at the section radius) and
+// accepted only when
 //  - the free-radius fit agrees with the section radius,
 //  - the residual is small,
 //  - the circle bulges towards the sensor (its centre lies beyond the arc), which rejects
