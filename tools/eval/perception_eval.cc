@@ -16,6 +16,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 
 #include "common/cli.h"
@@ -42,6 +43,10 @@ struct Options {
   bool json = false;
   bool diagnose = false;  // why each miss and false positive happened (stderr)
   int drive_steps = 900;
+  // Which parts to score (a subset saves time when tuning one detector): lines, lidar,
+  // camera, pairs, map.
+  std::set<std::string> parts{"lines", "lidar", "camera", "pairs", "map"};
+  bool scores(const std::string& part) const { return parts.count(part) > 0; }
 };
 
 // Counts of one seed at one σ; seeds add up.
@@ -127,6 +132,26 @@ void scoreLinesAt(const World& world, const Pipeline& pipeline, const PoseData& 
   }
 }
 
+// For a false detection: the beams of its arc and three either side, each with its range,
+// its distance from the fitted circle, and where its ray would enter the circle.
+void printBeamsAround(const Scan& scan, const LidarMarble& m, const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const Vec2 oc = m.robot - scan.mount;
+  for (int b = std::max(0, m.first_beam - 3);
+       b <= std::min<int>(int(scan.ranges.size()) - 1, m.last_beam + 3); ++b) {
+    const double angle = scan.angle_min + scan.angle_increment * b;
+    const Vec2 ray(std::cos(angle), std::sin(angle));
+    const double r = scan.ranges[std::size_t(b)];
+    const double along = oc.dot(ray),
+                 perp = std::sqrt(std::max(0.0, oc.squaredNorm() - along * along));
+    const double entry = perp < section ? along - std::sqrt(section * section - perp * perp) : NAN;
+    const Vec2 p = scan.mount + r * ray;
+    std::cerr << "   beam " << b << (b >= m.first_beam && b <= m.last_beam ? " *" : "  ")
+              << " range " << r << " resid " << (p - m.robot).norm() - section << " perp " << perp
+              << " entry " << entry << "\n";
+  }
+}
+
 void scoreLidarAt(const World& world, const FreeSpace& free,
                   const std::vector<sim::SceneMarble>& marbles, const PoseData& data,
                   const Pose2D& pose, const ScanResult& result, const std::vector<Vec2>& corners,
@@ -158,9 +183,11 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
       std::vector<Vec2> arc;
       for (const ScanPoint& p : scanPoints(data.scan, pose))
         if (std::abs((p.world - m.position).norm() - 0.49) < 0.1) arc.push_back(p.robot);
-      std::cerr << "lidar miss: range " << (m.position - pose.position()).norm() << " beams " << n
-                << " at_wall " << at_wall << " points " << arc.size() << ": "
-                << explainArc(arc, data.scan.mount, config) << "\n";
+      const Vec2 rb = toParent(inverse(pose), m.position);
+      std::cerr << "lidar miss at " << rb.x() << " " << rb.y() << ": range "
+                << (m.position - pose.position()).norm() << " beams " << n << " at_wall " << at_wall
+                << " points " << arc.size() << ": " << explainArc(arc, data.scan.mount, config)
+                << "\n";
     }
   }
   for (std::size_t d = 0; d < result.marbles.size(); ++d) {
@@ -171,9 +198,11 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
     counts->lidar_corner += corner < kCornerRadius;
     if (diagnose) {
       const auto& m = result.marbles[d];
-      std::cerr << "lidar FP: range " << m.range << " n " << m.npoints << " rms " << m.rms
-                << " radius " << m.section_radius << " corner " << corner << " sigma "
-                << result.noise_sigma << "\n";
+      std::cerr << "lidar FP at " << m.robot.x() << " " << m.robot.y() << ": range " << m.range
+                << " n " << m.npoints << " rms " << m.rms << " radius " << m.section_radius
+                << " corner " << corner << " sigma " << result.noise_sigma << " beams "
+                << m.first_beam << "-" << m.last_beam << "\n";
+      printBeamsAround(data.scan, m, config);
     }
   }
   (void)world;
@@ -352,16 +381,21 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
     if (!p) throw std::runtime_error("no free space in the world");
     const Pose2D pose{p->x(), p->y(), wrapAngle(2 * M_PI * u(rng))};
     const auto marbles = placeMarbles(world, free, rng, pose, 4);
-    const PoseData data = renderPose(world, marbles, pose, lidar, camera, seed * 1000003 + i);
+    const PoseData data =
+        renderPose(world, marbles, pose, lidar, camera, seed * 1000003 + i, o.scores("camera"));
     Pipeline pipeline(config);  // fresh: each pose is scored alone
     const ScanResult result = pipeline.processScan(0, data.scan, pose);
     counts.sigma_estimate.push_back(result.noise_sigma);
-    scoreLinesAt(world, pipeline, data, pose, result, o.diagnose, &counts);
-    scoreLidarAt(world, free, marbles, data, pose, result, corners, config.lidar, o.diagnose,
-                 &counts);
-    const auto found = pipeline.processFrame(0, toFrame(camera, data.image), pose);
-    scoreCameraAt(marbles, data, pose, found, camera, o.diagnose, &counts);
-    if (pictures && i < 3) {
+    if (o.scores("lines")) scoreLinesAt(world, pipeline, data, pose, result, o.diagnose, &counts);
+    if (o.scores("lidar"))
+      scoreLidarAt(world, free, marbles, data, pose, result, corners, config.lidar, o.diagnose,
+                   &counts);
+    std::vector<CameraMarble> found;
+    if (o.scores("camera")) {
+      found = pipeline.processFrame(0, toFrame(camera, data.image), pose);
+      scoreCameraAt(marbles, data, pose, found, camera, o.diagnose, &counts);
+    }
+    if (pictures && i < 3 && o.scores("camera")) {
       const std::string stem = o.out_dir + "/example" + std::to_string(i) + "_" + sigma_mm;
       drawScanPicture(world, pose, data.scan, result.lines, result.marbles, marbles,
                       stem + "_scan.png");
@@ -369,11 +403,13 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
     }
   }
   std::mt19937_64 pair_rng(seed + 7);
-  scorePairs(world, free, config, pair_rng, std::max(50, o.poses / 2), &counts,
-             pictures ? o.out_dir + "/pair" : "");
+  if (o.scores("pairs"))
+    scorePairs(world, free, config, pair_rng, std::max(50, o.poses / 2), &counts,
+               pictures ? o.out_dir + "/pair" : "");
   std::mt19937_64 drive_rng(seed + 11);
-  scoreMap(world, free, config, noise, drive_rng, o.drive_steps, &counts,
-           pictures ? o.out_dir + "/map_sigma" + sigma_mm + ".png" : "");
+  if (o.scores("map"))
+    scoreMap(world, free, config, noise, drive_rng, o.drive_steps, &counts,
+             pictures ? o.out_dir + "/map_sigma" + sigma_mm + ".png" : "");
   return counts;
 }
 
@@ -482,6 +518,10 @@ int main(int argc, char** argv) {
   app.add_option("--noise", o.noises, "true lidar noise sigmas, m")->delimiter(',');
   app.add_option("--out", o.out_dir, "output folder for CSV and PNGs");
   app.add_option("--drive-steps", o.drive_steps, "scans of the scripted drive for the map");
+  app.add_option("--parts", o.parts,
+                 "parts to score, comma-separated (default all): lines, lidar, camera, pairs, map")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"lines", "lidar", "camera", "pairs", "map"}));
   app.add_flag("--json", o.json, "print one JSON object per metric (with its unit)");
   app.add_flag("--diagnose", o.diagnose,
                "log every missed marble / false detection / false line to stderr");
