@@ -3,18 +3,28 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <stdexcept>
 
 namespace marblebot::perception {
 namespace {
 
-using Ray = Eigen::Vector3d;  // camera frame: x forward, y left, z up
+using Ray = Eigen::Vector3d;
 
-struct Cone {
-  Ray axis = Ray::UnitX();
-  double beta = 0.0;  // half-angle, rad
-};
+// Hypotheses are scored on at most this many of the blob's remaining contour rays, spread
+// evenly along it, and the best few by that score are counted again on all of them. A blob
+// with up to twice as many rays is scored on all of them (the sample is every ray); on a
+// larger one the sample's count can rank two nearly equal hypotheses the other way, which
+// the least-squares refinement that follows evens out.
+constexpr std::size_t kScoreRays = 96;
+constexpr std::size_t kRescored = 4;
+// The contour triples: from every stride-th remaining ray (about 48 starts), the rays a gap
+// and two gaps further along, at four gaps (a third, a sixth, ... of the remaining contour),
+// so both a whole outline and a short visible arc of a hidden marble get triples on it.
+constexpr std::size_t kGapDivisors[] = {3, 6, 12, 24};
+constexpr std::size_t kStarts = 48;
 
 Ray pixelRay(const CameraFrame& f, double u, double v) {
   // Pixel (u, v) is centred at (u, v) in the coordinates of the principal point (the
@@ -22,55 +32,27 @@ Ray pixelRay(const CameraFrame& f, double u, double v) {
   return Ray(1.0, -(u - f.cx) / f.fx, -(v - f.cy) / f.fy).normalized();
 }
 
-std::optional<Cone> coneFromPlane(const Ray& m) {
+struct ConeFit {
+  Ray axis;
+  double beta;
+};
+
+std::optional<ConeFit> coneFromPlane(const Ray& m) {
   const double norm = m.norm();
   if (!std::isfinite(norm) || norm <= 1.0) return std::nullopt;
-  Cone c;
-  c.axis = m / norm;
-  c.beta = std::acos(1.0 / norm);
+  ConeFit c{m / norm, std::acos(1.0 / norm)};
   if (c.axis.x() <= 0.0) return std::nullopt;
   return c;
 }
 
-// Three rays on the outline fix the plane m·d = 1 that cuts the cone.
-std::optional<Cone> coneThrough(const Ray& a, const Ray& b, const Ray& c) {
-  Eigen::Matrix3d m;
-  m.row(0) = a.transpose();
-  m.row(1) = b.transpose();
-  m.row(2) = c.transpose();
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(m);
-  if (!lu.isInvertible()) return std::nullopt;
-  return coneFromPlane(lu.solve(Ray::Ones()));
-}
-
-std::optional<Cone> coneLeastSquares(const std::vector<Ray>& rays,
-                                     const std::vector<std::size_t>& use) {
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Ray b = Ray::Zero();
-  for (std::size_t i : use) {
-    a += rays[i] * rays[i].transpose();
-    b += rays[i];
-  }
-  return coneFromPlane(a.ldlt().solve(b));
-}
-
-std::vector<std::size_t> inliersOf(const Cone& cone, const std::vector<Ray>& rays,
-                                   const std::vector<bool>& used, double tolerance) {
-  std::vector<std::size_t> in;
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    if (used[i]) continue;
-    const double angle = std::acos(std::clamp(rays[i].dot(cone.axis), -1.0, 1.0));
-    if (std::abs(angle - cone.beta) < tolerance) in.push_back(i);
-  }
-  return in;
-}
-
-// The cone as an approximate circle in the image: centre and radius in pixels.
-void projectCone(const CameraFrame& f, const Cone& cone, double* u, double* v, double* radius) {
-  const Ray& n = cone.axis;
-  *u = f.cx - f.fx * n.y() / n.x();
-  *v = f.cy - f.fy * n.z() / n.x();
-  *radius = f.fx * std::tan(cone.beta) / n.x();
+// Three rays on the outline fix the plane m·d = 1 that cuts the cone: m = M⁻¹·1 for the
+// matrix M of the rays as rows, by Cramer's rule (M⁻¹ = adj M / det M, and the columns of
+// adj M are b×c, c×a, a×b).
+std::optional<ConeFit> coneThrough(const Ray& a, const Ray& b, const Ray& c) {
+  const Ray bc = b.cross(c);
+  const double det = a.dot(bc);
+  if (!(std::abs(det) > 1e-15)) return std::nullopt;  // (nearly) coplanar rays
+  return coneFromPlane((bc + c.cross(a) + a.cross(b)) / det);
 }
 
 // Blue fraction of the projected disc inside the image, sampled on a coarse grid.
@@ -90,7 +72,281 @@ double coverage(const cv::Mat& mask, double u, double v, double radius) {
   return inside > 0 ? static_cast<double>(blue) / inside : 0.0;
 }
 
+// The cone as an approximate circle in the image: centre and radius in pixels.
+void projectCone(const CameraFrame& f, const Ray& n, double beta, double* u, double* v,
+                 double* radius) {
+  *u = f.cx - f.fx * n.y() / n.x();
+  *v = f.cy - f.fy * n.z() / n.x();
+  *radius = f.fx * std::tan(beta) / n.x();
+}
+
 }  // namespace
+
+CameraMarbleDetector::CameraMarbleDetector(CameraMarbleConfig config) : config_(config) {
+  if (config_.hue_min < 90 || config_.hue_max > 150 || config_.hue_min > config_.hue_max) {
+    throw std::invalid_argument("camera marbles: the hue window " +
+                                std::to_string(config_.hue_min) + ".." +
+                                std::to_string(config_.hue_max) + " is not within 90..150");
+  }
+}
+
+namespace {
+
+// OpenCV's HSV test (cvtColor to HSV, then inRange) without the conversion: a hue in 90..150
+// means blue is the largest channel, and then V = b, S = 255 (b − min) / b and
+// H = 120 + 30 (r − g) / (b − min), so the window is a pair of integer inequalities. The
+// same pixels as OpenCV's but for its rounding of H and S to integers at the window's edges
+// (the renderer's blue is far from them).
+bool isBlue(const CameraMarbleConfig& c, const std::uint8_t* p) {
+  const int r = p[0], g = p[1], b = p[2];
+  const int lo = std::min(r, g);
+  if (b < std::max(r, g) || b < c.val_min || b == lo) return false;
+  const int chroma = b - lo;
+  if (255 * chroma < c.sat_min * b) return false;
+  const int hue = 30 * (r - g);  // (H − 120) · chroma
+  return (c.hue_min - 120) * chroma <= hue && hue <= (c.hue_max - 120) * chroma;
+}
+
+}  // namespace
+
+// isBlue for 16 pixels at a time with OpenCV's universal intrinsics (SSE2 on x86-64, NEON
+// on ARM): the same inequalities, the products in 16 bits (they stay below 65536). About
+// ten times faster than cvtColor + inRange; the tail of the row in scalar.
+void blueMaskRow(const CameraMarbleConfig& config, const std::uint8_t* rgb, std::uint8_t* out,
+                 int n) {
+  int x = 0;
+#if CV_SIMD128
+  using cv::v_uint16x8, cv::v_int16x8, cv::v_uint8x16;
+  const v_uint8x16 val_min = cv::v_setall_u8(static_cast<uchar>(config.val_min));
+  const v_uint8x16 zero = cv::v_setzero_u8();
+  const v_uint16x8 k255 = cv::v_setall_u16(255);
+  const v_uint16x8 sat_min = cv::v_setall_u16(static_cast<ushort>(config.sat_min));
+  const v_int16x8 k30 = cv::v_setall_s16(30);
+  const v_int16x8 hue_lo = cv::v_setall_s16(static_cast<short>(config.hue_min - 120));
+  const v_int16x8 hue_hi = cv::v_setall_s16(static_cast<short>(config.hue_max - 120));
+  for (; x + 16 <= n; x += 16) {
+    v_uint8x16 r, g, b;
+    cv::v_load_deinterleave(rgb + 3 * x, r, g, b);
+    const v_uint8x16 chroma = b - cv::v_min(r, g);  // saturating: 0 when b is not the largest
+    v_uint8x16 ok = (b >= cv::v_max(r, g)) & (b >= val_min) & (chroma > zero);
+    v_uint16x8 c16[2], b16[2], r16[2], g16[2], half[2];
+    cv::v_expand(chroma, c16[0], c16[1]);
+    cv::v_expand(b, b16[0], b16[1]);
+    cv::v_expand(r, r16[0], r16[1]);
+    cv::v_expand(g, g16[0], g16[1]);
+    for (int k = 0; k < 2; ++k) {
+      const v_uint16x8 saturated = cv::v_mul_wrap(c16[k], k255) >= cv::v_mul_wrap(b16[k], sat_min);
+      const v_int16x8 c = cv::v_reinterpret_as_s16(c16[k]);
+      const v_int16x8 hue =
+          cv::v_mul_wrap(cv::v_reinterpret_as_s16(r16[k]) - cv::v_reinterpret_as_s16(g16[k]), k30);
+      const v_int16x8 in_window =
+          (cv::v_mul_wrap(hue_lo, c) <= hue) & (hue <= cv::v_mul_wrap(hue_hi, c));
+      half[k] = saturated & cv::v_reinterpret_as_u16(in_window);
+    }
+    cv::v_store(out + x, ok & cv::v_pack_b(half[0], half[1]));
+  }
+#endif
+  for (; x < n; ++x) out[x] = isBlue(config, rgb + 3 * x) ? 255 : 0;
+}
+
+// The blue mask at full resolution, computed only where it can be blue. First every fourth
+// row (a quarter of the work, and of the memory read): a blob that spans four rows in some
+// column has a pixel there, so only blobs less than four pixels tall are missed (a marble
+// within max_distance is 23 pixels tall; a wall edge cuts marbles into vertical slivers,
+// which are kept). Each blob of that coarse mask gives a box at full resolution, grown
+// until no blue pixel lies on its rim: an 8-connected blob that left the box would cross
+// the rim, so the box then holds the whole blob and its contour is that of the full mask.
+constexpr int kCoarseRows = 4;
+
+void CameraMarbleDetector::segment(const cv::Mat& rgb) {
+  coarse_.create((rgb.rows + kCoarseRows - 1) / kCoarseRows, rgb.cols, CV_8U);
+  for (int y = 0; y < coarse_.rows; ++y) {
+    const std::uint8_t* in = rgb.ptr<std::uint8_t>(kCoarseRows * y);
+    std::uint8_t* out = coarse_.ptr<std::uint8_t>(y);
+    blueMaskRow(config_, in, out, coarse_.cols);
+  }
+  mask_.create(rgb.rows, rgb.cols, CV_8U);
+  mask_.setTo(0);
+  findBlobBoxes(rgb);
+}
+
+void CameraMarbleDetector::findBlobBoxes(const cv::Mat& rgb) {
+  const cv::Rect image(0, 0, rgb.cols, rgb.rows);
+  auto fill = [&](const cv::Rect& box) {
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      const std::uint8_t* in = rgb.ptr<std::uint8_t>(y);
+      std::uint8_t* out = mask_.ptr<std::uint8_t>(y);
+      blueMaskRow(config_, in + 3 * box.x, out + box.x, box.width);
+    }
+  };
+  auto blueIn = [&](const cv::Rect& r) { return cv::countNonZero(mask_(r)) > 0; };
+  cv::findContours(coarse_, coarse_contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  boxes_.clear();
+  for (const auto& c : coarse_contours_) {
+    // Coarse pixel (x, y) is full pixel (x, 4y): the box reaches the rows between.
+    const cv::Rect r = cv::boundingRect(c);
+    cv::Rect box = cv::Rect(r.x - 1, kCoarseRows * r.y - kCoarseRows + 1, r.width + 2,
+                            kCoarseRows * (r.height + 1) - 1) &
+                   image;
+    for (;;) {
+      fill(box);
+      // Grow each side (not at the image border) whose rim has a blue pixel.
+      const int grow = 4;
+      int left = 0, top = 0, right = 0, bottom = 0;
+      if (box.x > 0 && blueIn({box.x, box.y, 1, box.height})) left = grow;
+      if (box.y > 0 && blueIn({box.x, box.y, box.width, 1})) top = grow;
+      if (box.br().x < image.width && blueIn({box.br().x - 1, box.y, 1, box.height})) right = grow;
+      if (box.br().y < image.height && blueIn({box.x, box.br().y - 1, box.width, 1})) bottom = grow;
+      if (left + top + right + bottom == 0) break;
+      box =
+          cv::Rect(box.x - left, box.y - top, box.width + left + right, box.height + top + bottom) &
+          image;
+    }
+    boxes_.push_back(box);
+  }
+}
+
+std::size_t CameraMarbleDetector::countInliers(const Cone& cone,
+                                               const std::vector<std::uint32_t>& among) const {
+  // |angle − β| < tolerance as a test on the cosine, cos(β + tol) < d·axis < cos(β − tol):
+  // the same rays (acos is decreasing) without an acos per ray.
+  const double lo = std::cos(cone.beta + tolerance_);
+  const double hi = cone.beta > tolerance_ ? std::cos(cone.beta - tolerance_) : 2.0;
+  std::size_t n = 0;
+  for (std::uint32_t i : among) {
+    const double d = rays_[i].dot(cone.axis);
+    n += d > lo && d < hi;
+  }
+  return n;
+}
+
+void CameraMarbleDetector::collectInliers(const Cone& cone, std::vector<std::uint32_t>* in) const {
+  const double lo = std::cos(cone.beta + tolerance_);
+  const double hi = cone.beta > tolerance_ ? std::cos(cone.beta - tolerance_) : 2.0;
+  in->clear();
+  for (std::uint32_t i : active_) {
+    const double d = rays_[i].dot(cone.axis);
+    if (d > lo && d < hi) in->push_back(i);
+  }
+}
+
+// The best cone through triples of the remaining contour (active_), by its inliers among
+// them; false when none has min_inliers.
+bool CameraMarbleDetector::bestHypothesis(Cone* best) {
+  const std::size_t m = active_.size();
+  const std::size_t every = std::max<std::size_t>(1, m / kScoreRays);
+  sample_.clear();
+  for (std::size_t i = 0; i < m; i += every) sample_.push_back(active_[i]);
+
+  // The best few by their count on the sample, earlier hypotheses first among equals.
+  struct Candidate {
+    Cone cone;
+    std::size_t count;
+  };
+  Candidate top[kRescored];
+  std::size_t kept = 0;
+  const std::size_t stride = std::max<std::size_t>(1, m / kStarts);
+  for (std::size_t divisor : kGapDivisors) {
+    const std::size_t gap = m / divisor;
+    if (gap < 2) continue;
+    for (std::size_t i = 0; i < m; i += stride) {
+      const auto fit = coneThrough(rays_[active_[i]], rays_[active_[(i + gap) % m]],
+                                   rays_[active_[(i + 2 * gap) % m]]);
+      if (!fit) continue;
+      const double distance = config_.sphere_radius / std::sin(fit->beta + offset_);
+      if (distance > config_.max_distance || distance < config_.sphere_radius) continue;
+      const Cone cone{fit->axis, fit->beta};
+      const std::size_t count = countInliers(cone, sample_);
+      std::size_t at = kept;
+      while (at > 0 && top[at - 1].count < count) --at;
+      if (at == kRescored) continue;
+      for (std::size_t k = std::min(kept, kRescored - 1); k > at; --k) top[k] = top[k - 1];
+      top[at] = {cone, count};
+      kept = std::min(kept + 1, kRescored);
+    }
+  }
+  std::size_t best_count = 0;
+  for (std::size_t k = 0; k < kept; ++k) {
+    const std::size_t count = every == 1 ? top[k].count : countInliers(top[k].cone, active_);
+    if (count > best_count) *best = top[k].cone, best_count = count;
+  }
+  return best_count >= static_cast<std::size_t>(std::max(config_.min_inliers, 1));
+}
+
+void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<cv::Point>& contour,
+                                   const Pose2D& robot, std::vector<CameraMarble>* marbles) {
+  rays_.clear();
+  for (const cv::Point& p : contour) {
+    const bool border = p.x <= 0 || p.y <= 0 || p.x >= frame.width - 1 || p.y >= frame.height - 1;
+    if (!border) rays_.push_back(pixelRay(frame, p.x, p.y));
+  }
+  const bool touches_border = rays_.size() < contour.size();
+  used_.assign(rays_.size(), 0);
+  const double rise = config_.sphere_radius - frame.mount_height;  // centre above the camera
+  for (int found = 0; found < config_.max_per_blob; ++found) {
+    active_.clear();
+    for (std::uint32_t i = 0; i < rays_.size(); ++i) {
+      if (!used_[i]) active_.push_back(i);
+    }
+    Cone best;
+    if (active_.size() < 3 || !bestHypothesis(&best)) break;
+    // Refine on the inliers twice (the inlier set settles quickly).
+    collectInliers(best, &inliers_);
+    for (int round = 0; round < 2; ++round) {
+      Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+      Ray b = Ray::Zero();
+      for (std::uint32_t i : inliers_) {
+        a += rays_[i] * rays_[i].transpose();
+        b += rays_[i];
+      }
+      const auto refined = coneFromPlane(a.ldlt().solve(b));
+      if (!refined) break;
+      const Cone cone{refined->axis, refined->beta};
+      collectInliers(cone, &refined_inliers_);
+      if (refined_inliers_.size() < inliers_.size()) break;
+      best = cone;
+      std::swap(inliers_, refined_inliers_);
+    }
+    for (std::uint32_t i : inliers_) used_[i] = 1;
+
+    const double beta = best.beta + offset_;
+    const double distance = config_.sphere_radius / std::sin(beta);
+    const Eigen::Vector3d centre = distance * best.axis;
+    double u = 0, v = 0, radius_px = 0;
+    projectCone(frame, best.axis, beta, &u, &v, &radius_px);
+    // Support is judged against the part of the outline inside the image.
+    int inside = 0;
+    for (int k = 0; k < 72; ++k) {
+      const double x = u + radius_px * std::cos(k * M_PI / 36),
+                   y = v + radius_px * std::sin(k * M_PI / 36);
+      inside += x > 0 && y > 0 && x < frame.width - 1 && y < frame.height - 1;
+    }
+    const double expected_outline = 2.0 * M_PI * radius_px * 0.9 * inside / 72.0;
+    const bool supported =
+        static_cast<double>(inliers_.size()) >= config_.min_support * expected_outline;
+    const bool on_floor = std::abs(centre.z() - rise) <= config_.height_tolerance + 0.04 * distance;
+    const bool duplicate =
+        std::any_of(accepted_centres_.begin(), accepted_centres_.end(),
+                    [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; });
+    if (!supported || !on_floor || duplicate || distance > config_.max_distance ||
+        coverage(mask_, u, v, radius_px) < config_.min_coverage) {
+      continue;  // its inliers stay used: they cannot seed a better cone
+    }
+    accepted_centres_.push_back(centre);
+    CameraMarble m;
+    m.robot = Vec2(frame.mount_x + centre.x(), centre.y());
+    m.world = toParent(robot, m.robot);
+    m.range = m.robot.norm();
+    m.bearing = std::atan2(m.robot.y(), m.robot.x());
+    m.distance = distance;
+    m.u = u;
+    m.v = v;
+    m.radius_px = radius_px;
+    m.inliers = static_cast<int>(inliers_.size());
+    m.touches_border = touches_border;
+    marbles->push_back(m);
+  }
+}
 
 std::vector<CameraMarble> CameraMarbleDetector::detect(const CameraFrame& frame,
                                                        const Pose2D& robot) {
@@ -98,96 +354,20 @@ std::vector<CameraMarble> CameraMarbleDetector::detect(const CameraFrame& frame,
   if (frame.rgb == nullptr || frame.width <= 0 || frame.height <= 0) return marbles;
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb),
                     static_cast<std::size_t>(frame.row_stride));
-  cv::Mat hsv, mask;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
-  cv::inRange(hsv, cv::Scalar(config_.hue_min, config_.sat_min, config_.val_min),
-              cv::Scalar(config_.hue_max, 255, 255), mask);
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  segment(rgb);
+  if (boxes_.empty()) return marbles;
+  // One contour search over the boxes' union: outside the boxes the mask is 0, so these
+  // are the contours of the whole mask.
+  cv::Rect all = boxes_.front();
+  for (const cv::Rect& box : boxes_) all |= box;
+  cv::findContours(mask_(all), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, all.tl());
 
-  const double tolerance = config_.inlier_px / frame.fx;
-  const double offset = config_.edge_offset_px / frame.fx;
-  const double rise = config_.sphere_radius - frame.mount_height;  // centre above the camera
-  std::vector<Eigen::Vector3d> accepted_centres;
-  for (const auto& contour : contours) {
+  tolerance_ = config_.inlier_px / frame.fx;
+  offset_ = config_.edge_offset_px / frame.fx;
+  accepted_centres_.clear();
+  for (const auto& contour : contours_) {
     if (cv::contourArea(contour) < config_.min_blob_area) continue;
-    std::vector<Ray> rays;
-    for (const cv::Point& p : contour) {
-      const bool border = p.x <= 0 || p.y <= 0 || p.x >= frame.width - 1 || p.y >= frame.height - 1;
-      if (!border) rays.push_back(pixelRay(frame, p.x, p.y));
-    }
-    const bool touches_border = rays.size() < contour.size();
-    std::vector<bool> used(rays.size(), false);
-    const std::size_t n = rays.size();
-    for (int found = 0; found < config_.max_per_blob && n >= 3; ++found) {
-      // Hypotheses from triples spread along the contour at several scales.
-      std::optional<Cone> best;
-      std::size_t best_count = 0;
-      for (std::size_t gap : {n / 3, n / 6, n / 12, n / 24}) {
-        if (gap < 2) continue;
-        const std::size_t stride = std::max<std::size_t>(1, n / 48);
-        for (std::size_t i = 0; i < n; i += stride) {
-          const std::size_t j = (i + gap) % n, k = (i + 2 * gap) % n;
-          if (used[i] || used[j] || used[k]) continue;
-          const auto cone = coneThrough(rays[i], rays[j], rays[k]);
-          if (!cone) continue;
-          const double distance = config_.sphere_radius / std::sin(cone->beta + offset);
-          if (distance > config_.max_distance || distance < config_.sphere_radius) continue;
-          const std::size_t count = inliersOf(*cone, rays, used, tolerance).size();
-          if (count > best_count) best = cone, best_count = count;
-        }
-      }
-      if (!best || best_count < static_cast<std::size_t>(config_.min_inliers)) break;
-      // Refine on the inliers twice (the inlier set settles quickly).
-      std::vector<std::size_t> in = inliersOf(*best, rays, used, tolerance);
-      for (int round = 0; round < 2; ++round) {
-        const auto refined = coneLeastSquares(rays, in);
-        if (!refined) break;
-        auto again = inliersOf(*refined, rays, used, tolerance);
-        if (again.size() < in.size()) break;
-        best = refined;
-        in = std::move(again);
-      }
-      for (std::size_t i : in) used[i] = true;
-
-      const double beta = best->beta + offset;
-      const double distance = config_.sphere_radius / std::sin(beta);
-      const Eigen::Vector3d centre = distance * best->axis;
-      double u = 0, v = 0, radius_px = 0;
-      projectCone(frame, {best->axis, beta}, &u, &v, &radius_px);
-      // Support is judged against the part of the outline inside the image.
-      int inside = 0;
-      for (int k = 0; k < 72; ++k) {
-        const double x = u + radius_px * std::cos(k * M_PI / 36),
-                     y = v + radius_px * std::sin(k * M_PI / 36);
-        inside += x > 0 && y > 0 && x < frame.width - 1 && y < frame.height - 1;
-      }
-      const double expected_outline = 2.0 * M_PI * radius_px * 0.9 * inside / 72.0;
-      const bool supported =
-          static_cast<double>(in.size()) >= config_.min_support * expected_outline;
-      const bool on_floor =
-          std::abs(centre.z() - rise) <= config_.height_tolerance + 0.04 * distance;
-      const bool duplicate =
-          std::any_of(accepted_centres.begin(), accepted_centres.end(),
-                      [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; });
-      if (!supported || !on_floor || duplicate || distance > config_.max_distance ||
-          coverage(mask, u, v, radius_px) < config_.min_coverage) {
-        continue;  // its inliers stay used: they cannot seed a better cone
-      }
-      accepted_centres.push_back(centre);
-      CameraMarble m;
-      m.robot = Vec2(frame.mount_x + centre.x(), centre.y());
-      m.world = toParent(robot, m.robot);
-      m.range = m.robot.norm();
-      m.bearing = std::atan2(m.robot.y(), m.robot.x());
-      m.distance = distance;
-      m.u = u;
-      m.v = v;
-      m.radius_px = radius_px;
-      m.inliers = static_cast<int>(in.size());
-      m.touches_border = touches_border;
-      marbles.push_back(m);
-    }
+    fitBlob(frame, contour, robot, &marbles);
   }
   return marbles;
 }

@@ -1,20 +1,22 @@
-// Marbles in a camera frame (OpenCV). Blue pixels are segmented in HSV; each external
-// contour of the mask is a blob of one or more marbles. The outline of a sphere seen by a
-// pinhole camera is a cone of rays around the direction of its centre, so the contour
-// pixels are turned into unit rays and cones are fitted to them: three rays fix a cone
-// (a plane n·d = cos β), hypotheses from contour triples are scored by inliers, the best
-// is refined by least squares, its inliers removed, and the search repeats, so two
-// overlapping marbles give two cones. Contour pixels on the image border are left out
-// (they are the border, not the marble), and points on straight occluding edges (a wall
-// in front) are outliers to every cone. Off-axis marbles project to ellipses; the cone
-// model is exact for them, a circle fit in pixels is not.
+// Marbles in a camera frame (OpenCV). Blue pixels are segmented (the HSV test, computed from
+// RGB); each external contour of the mask is a blob of one or more marbles. The outline of
+// a sphere seen by a pinhole camera is a cone of rays around the direction of its centre,
+// so the contour pixels are turned into unit rays and cones are fitted to them: three rays
+// fix a cone (a plane n·d = cos β), hypotheses from contour triples are scored by inliers,
+// the best is refined by least squares, its inliers removed, and the search repeats on the
+// rest of the contour, so two overlapping marbles give two cones. Contour pixels on the
+// image border are left out (they are the border, not the marble), and points on straight
+// occluding edges (a wall in front) are outliers to every cone. Off-axis marbles project
+// to ellipses; the cone model is exact for them, a circle fit in pixels is not.
 //
 // Range from the cone's half-angle β and the known radius: D = R / sin β. The centre's
 // height above the camera must agree with a sphere resting on the floor, which rejects
 // spurious fits.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "common/geometry.h"
@@ -34,7 +36,8 @@ struct CameraFrame {
 
 struct CameraMarbleConfig {
   double sphere_radius = 0.5;  // m
-  // HSV (OpenCV: H 0..180, S, V 0..255) of the marble blue (RGB 0, 0, 204 → H 120).
+  // HSV (OpenCV: H 0..180, S, V 0..255) of the marble blue (RGB 0, 0, 204 → H 120). The
+  // hue window must lie within 90..150, where blue is the largest channel.
   int hue_min = 100, hue_max = 140, sat_min = 120, val_min = 25;
   int min_blob_area = 12;       // px
   double inlier_px = 1.2;       // contour-to-cone tolerance, px
@@ -60,16 +63,48 @@ struct CameraMarble {
   bool touches_border = false;
 };
 
-// Detects marbles; `robot` places them in the world. Reuses internal buffers when the
-// same detector object is called repeatedly.
+// The blue test of `config` (its HSV window) on n RGB8 pixels: 255 where blue, else 0.
+void blueMaskRow(const CameraMarbleConfig& config, const std::uint8_t* rgb, std::uint8_t* out,
+                 int n);
+
+// Detects marbles; `robot` places them in the world. The object holds the image buffers
+// and the per-blob work lists, reused from frame to frame (no allocation in steady state);
+// one object per thread.
 class CameraMarbleDetector {
  public:
-  explicit CameraMarbleDetector(CameraMarbleConfig config = {}) : config_(config) {}
+  // Throws std::invalid_argument for a hue window outside 90..150.
+  explicit CameraMarbleDetector(CameraMarbleConfig config = {});
   std::vector<CameraMarble> detect(const CameraFrame& frame, const Pose2D& robot);
   const CameraMarbleConfig& config() const { return config_; }
 
  private:
+  using Ray = Eigen::Vector3d;  // camera frame: x forward, y left, z up
+  struct Cone {
+    Ray axis = Ray::UnitX();
+    double beta = 0.0;  // half-angle, rad
+  };
+
+  void segment(const cv::Mat& rgb);
+  void findBlobBoxes(const cv::Mat& rgb);
+  void fitBlob(const CameraFrame& frame, const std::vector<cv::Point>& contour, const Pose2D& robot,
+               std::vector<CameraMarble>* marbles);
+  bool bestHypothesis(Cone* best);
+  std::size_t countInliers(const Cone& cone, const std::vector<std::uint32_t>& among) const;
+  void collectInliers(const Cone& cone, std::vector<std::uint32_t>* in) const;
+
   CameraMarbleConfig config_;
+  double tolerance_ = 0.0, offset_ = 0.0;  // rad, for the frame being processed
+  // Reused buffers.
+  cv::Mat coarse_;               // blue mask of every second pixel of every second row
+  cv::Mat mask_;                 // full-resolution blue mask, filled only around blobs
+  std::vector<cv::Rect> boxes_;  // full-resolution boxes that hold whole blobs
+  std::vector<std::vector<cv::Point>> contours_, coarse_contours_;
+  std::vector<Ray> rays_;              // the blob's contour pixels off the border, as rays
+  std::vector<std::uint32_t> active_;  // rays not yet taken by a cone, in contour order
+  std::vector<std::uint32_t> sample_;  // the subset of active_ that scores hypotheses
+  std::vector<std::uint32_t> inliers_, refined_inliers_;  // of the cone being refined
+  std::vector<char> used_;
+  std::vector<Eigen::Vector3d> accepted_centres_;
 };
 
 }  // namespace marblebot::perception

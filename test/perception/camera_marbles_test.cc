@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "synthetic.h"
@@ -149,6 +150,130 @@ TEST(CameraMarbles, ShadedMarble) {
   cv::Mat mask;
   cv::inRange(lower, cv::Scalar(0, 0, 200), cv::Scalar(0, 0, 210), mask);
   lower.setTo(cv::Scalar(0, 0, 70), mask);
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].distance, 3.0, 0.05 * 3.0);
+}
+
+// The hypothesis sampling along the contour (triples a gap and two gaps apart, at several
+// gaps, from about 48 starts on the contour that remains after each cone): a marble of which
+// a wall leaves only a segment of a third of the diameter is still measured right; the
+// straight wall edge is a third of its contour.
+TEST(CameraMarbles, MostlyHiddenByAWallKeepsItsCentreAndRadius) {
+  for (const double visible : {0.35, 0.5}) {  // of the diameter, from the left
+    SyntheticImage image;
+    image.drawMarble(4.0, 0.05);
+    const cv::Vec3d c = image.project(4.0, 0.05);
+    const int edge = static_cast<int>(c[0] - c[2] + 2.0 * visible * c[2]);
+    cv::rectangle(image.rgb, cv::Point(edge, 0), cv::Point(319, 239), cv::Scalar(90, 90, 90),
+                  cv::FILLED);
+    CameraMarbleDetector detector;
+    const auto found = detector.detect(image.frame(), Pose2D{});
+    ASSERT_EQ(found.size(), 1u) << visible;
+    EXPECT_NEAR(found[0].distance, 4.0, 0.03 * 4.0) << visible;
+    EXPECT_NEAR(found[0].u, c[0], 1.5) << visible;
+    EXPECT_NEAR(found[0].v, c[1], 1.5) << visible;
+    EXPECT_NEAR(found[0].radius_px, c[2], 1.0) << visible;
+  }
+}
+
+// A far marble behind a near one, of which only a crescent shows: once the near cone has
+// taken its inliers, the triples are drawn from the contour that remains (the crescent's
+// outer arc), not spread over the whole blob, whose gaps would jump off the short arc.
+TEST(CameraMarbles, CrescentOfAHiddenMarbleIsFound) {
+  struct Case {
+    double far_d, near_d, near_b, shown;  // shown: of the far radius, beyond the near disc
+  };
+  for (const Case& k : {Case{6.0, 3.0, -0.1, 0.4}, Case{5.0, 2.6, 0.05, 0.5},
+                        Case{8.0, 4.0, 0.1, 0.3}, Case{7.0, 2.2, -0.05, 0.5}}) {
+    const double beta_far = std::asin(0.5 / k.far_d), beta_near = std::asin(0.5 / k.near_d);
+    const double far_b = k.near_b + beta_near - (1.0 - k.shown) * beta_far;
+    SyntheticImage image;
+    image.drawMarble(k.far_d, far_b);
+    image.drawMarble(k.near_d, k.near_b);
+    CameraMarbleDetector detector;
+    auto found = detector.detect(image.frame(), Pose2D{});
+    ASSERT_EQ(found.size(), 2u) << k.far_d;
+    std::sort(found.begin(), found.end(),
+              [](const auto& a, const auto& b) { return a.distance < b.distance; });
+    EXPECT_NEAR(found[0].distance, k.near_d, 0.03 * k.near_d);
+    EXPECT_NEAR(found[1].distance, k.far_d, 0.06 * k.far_d);
+    EXPECT_NEAR(found[1].bearing,
+                std::atan2(k.far_d * std::sin(far_b), 0.2 + k.far_d * std::cos(far_b)), 0.01);
+  }
+}
+
+// Two marbles side by side at the same distance, overlapping by half a radius: two cones of
+// one blob, each with its own centre.
+TEST(CameraMarbles, OverlappingTwinsAreSeparated) {
+  SyntheticImage image;
+  const double d = 4.0, beta = std::asin(0.5 / d);
+  image.drawMarble(d + 0.6, 0.75 * beta);
+  image.drawMarble(d, -0.75 * beta);
+  CameraMarbleDetector detector;
+  auto found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 2u);
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  EXPECT_NEAR(found[0].distance, d, 0.03 * d);
+  EXPECT_NEAR(found[1].distance, d + 0.6, 0.05 * (d + 0.6));
+}
+
+// The blue test from RGB equals OpenCV's HSV threshold (cvtColor, inRange) but where OpenCV
+// rounds H or S to the window's edge; rows of 250 pixels run the vector part and the tail.
+TEST(CameraMarbles, BlueTestIsOpenCvsHsvWindow) {
+  const CameraMarbleConfig config;
+  // Every colour on a grid of step 5, in rows of 250 pixels.
+  cv::Mat rgb(52 * 52 * 52 / 250 + 1, 250, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int k = 0; k < 52 * 52 * 52; ++k) {
+    rgb.at<cv::Vec3b>(k / 250, k % 250) =
+        cv::Vec3b(uchar(5 * (k / 2704)), uchar(5 * (k / 52 % 52)), uchar(5 * (k % 52)));
+  }
+  cv::Mat hsv, expected;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  cv::inRange(hsv, cv::Scalar(config.hue_min, config.sat_min, config.val_min),
+              cv::Scalar(config.hue_max, 255, 255), expected);
+  cv::Mat mask(rgb.rows, rgb.cols, CV_8U);
+  for (int y = 0; y < rgb.rows; ++y) blueMaskRow(config, rgb.ptr(y), mask.ptr(y), rgb.cols);
+  int blue = 0, differ = 0;
+  for (int y = 0; y < rgb.rows; ++y) {
+    for (int x = 0; x < rgb.cols; ++x) {
+      blue += expected.at<uchar>(y, x) != 0;
+      if (expected.at<uchar>(y, x) == mask.at<uchar>(y, x)) continue;
+      ++differ;
+      const cv::Vec3b h = hsv.at<cv::Vec3b>(y, x);
+      const bool at_edge =
+          std::abs(h[0] - config.hue_min) <= 1 || std::abs(h[0] - config.hue_max) <= 1 ||
+          std::abs(h[1] - config.sat_min) <= 1 || std::abs(h[2] - config.val_min) <= 1;
+      EXPECT_TRUE(at_edge) << rgb.at<cv::Vec3b>(y, x) << " HSV " << h;
+    }
+  }
+  EXPECT_GT(blue, 5000);
+  EXPECT_LT(differ, blue / 20);
+  // The renderer's shaded blue, and its greys.
+  for (int v = 0; v < 256; ++v) {
+    const std::uint8_t shaded[3] = {0, 0, std::uint8_t(v)},
+                       grey[3] = {std::uint8_t(v), std::uint8_t(v), std::uint8_t(v)};
+    std::uint8_t out = 0;
+    blueMaskRow(config, shaded, &out, 1);
+    EXPECT_EQ(out != 0, v >= config.val_min) << v;
+    blueMaskRow(config, grey, &out, 1);
+    EXPECT_EQ(out, 0) << v;
+  }
+}
+
+// A marble seen through a two-pixel gap between walls, and one whose blob is found on the
+// coarse rows only through a thin top: the full-resolution blob is recovered whole.
+TEST(CameraMarbles, NarrowSliverBetweenWallsIsMeasured) {
+  SyntheticImage image;
+  image.drawMarble(3.0, 0.0);
+  const cv::Vec3d c = image.project(3.0, 0.0);
+  // Walls hide all but columns [c - 0.6 r, c + 0.2 r): the blob is a band 0.8 r wide.
+  cv::rectangle(image.rgb, cv::Point(0, 0), cv::Point(int(c[0] - 0.6 * c[2]) - 1, 239),
+                cv::Scalar(90, 90, 90), cv::FILLED);
+  cv::rectangle(image.rgb, cv::Point(int(c[0] + 0.2 * c[2]), 0), cv::Point(319, 239),
+                cv::Scalar(120, 120, 120), cv::FILLED);
   CameraMarbleDetector detector;
   const auto found = detector.detect(image.frame(), Pose2D{});
   ASSERT_EQ(found.size(), 1u);
