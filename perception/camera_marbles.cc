@@ -20,12 +20,6 @@ using Ray = Eigen::Vector3d;
 // the least-squares refinement that follows evens out.
 constexpr std::size_t kScoreRays = 96;
 constexpr std::size_t kRescored = 4;
-// The contour triples: from every stride-th remaining ray (about 48 starts), the rays a gap
-// and two gaps further along, at four gaps (a third, a sixth, ... of the remaining contour),
-// so both a whole outline and a short visible arc of a hidden marble get triples on it.
-constexpr std::size_t kGapDivisors[] = {3, 6, 12, 24};
-constexpr std::size_t kStarts = 48;
-
 Ray pixelRay(const CameraFrame& f, double u, double v) {
   // Pixel (u, v) is centred at (u, v) in the coordinates of the principal point (the
   // simulator's renderer and OpenCV's convention).
@@ -81,6 +75,25 @@ void projectCone(const CameraFrame& f, const Ray& n, double beta, double* u, dou
 }
 
 }  // namespace
+
+// The contour triples: from every stride-th position (about 48 starts), the positions a
+// gap and two gaps further along, at four gaps (a third, a sixth, a twelfth and a
+// twenty-fourth of the contour), so both a whole outline and a short visible arc (an
+// eighth of the contour holds whole triples) get hypotheses on them.
+void contourTriples(std::size_t m, std::vector<ContourTriple>* triples) {
+  constexpr std::size_t kGapDivisors[] = {3, 6, 12, 24};
+  constexpr std::size_t kStarts = 48;
+  triples->clear();
+  const std::size_t stride = std::max<std::size_t>(1, m / kStarts);
+  for (std::size_t divisor : kGapDivisors) {
+    const std::size_t gap = m / divisor;
+    if (gap < 2) continue;  // adjacent pixels fix no cone
+    for (std::size_t i = 0; i < m; i += stride) {
+      triples->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>((i + gap) % m),
+                          static_cast<std::uint32_t>((i + 2 * gap) % m)});
+    }
+  }
+}
 
 CameraMarbleDetector::CameraMarbleDetector(CameraMarbleConfig config) : config_(config) {
   if (config_.hue_min < 90 || config_.hue_max > 150 || config_.hue_min > config_.hue_max) {
@@ -245,25 +258,20 @@ bool CameraMarbleDetector::bestHypothesis(Cone* best) {
   };
   Candidate top[kRescored];
   std::size_t kept = 0;
-  const std::size_t stride = std::max<std::size_t>(1, m / kStarts);
-  for (std::size_t divisor : kGapDivisors) {
-    const std::size_t gap = m / divisor;
-    if (gap < 2) continue;
-    for (std::size_t i = 0; i < m; i += stride) {
-      const auto fit = coneThrough(rays_[active_[i]], rays_[active_[(i + gap) % m]],
-                                   rays_[active_[(i + 2 * gap) % m]]);
-      if (!fit) continue;
-      const double distance = config_.sphere_radius / std::sin(fit->beta + offset_);
-      if (distance > config_.max_distance || distance < config_.sphere_radius) continue;
-      const Cone cone{fit->axis, fit->beta};
-      const std::size_t count = countInliers(cone, sample_);
-      std::size_t at = kept;
-      while (at > 0 && top[at - 1].count < count) --at;
-      if (at == kRescored) continue;
-      for (std::size_t k = std::min(kept, kRescored - 1); k > at; --k) top[k] = top[k - 1];
-      top[at] = {cone, count};
-      kept = std::min(kept + 1, kRescored);
-    }
+  contourTriples(m, &triples_);
+  for (const ContourTriple& t : triples_) {
+    const auto fit = coneThrough(rays_[active_[t.a]], rays_[active_[t.b]], rays_[active_[t.c]]);
+    if (!fit) continue;
+    const double distance = config_.sphere_radius / std::sin(fit->beta + offset_);
+    if (distance > config_.max_distance || distance < config_.sphere_radius) continue;
+    const Cone cone{fit->axis, fit->beta};
+    const std::size_t count = countInliers(cone, sample_);
+    std::size_t at = kept;
+    while (at > 0 && top[at - 1].count < count) --at;
+    if (at == kRescored) continue;
+    for (std::size_t k = std::min(kept, kRescored - 1); k > at; --k) top[k] = top[k - 1];
+    top[at] = {cone, count};
+    kept = std::min(kept + 1, kRescored);
   }
   std::size_t best_count = 0;
   for (std::size_t k = 0; k < kept; ++k) {

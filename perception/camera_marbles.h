@@ -67,6 +67,12 @@ struct CameraMarble {
 void blueMaskRow(const CameraMarbleConfig& config, const std::uint8_t* rgb, std::uint8_t* out,
                  int n);
 
+// Positions on a closed contour of m points whose rays fix a cone hypothesis.
+struct ContourTriple {
+  std::uint32_t a, b, c;
+};
+void contourTriples(std::size_t m, std::vector<ContourTriple>* triples);
+
 // Detects marbles; `robot` places them in the world. The object holds the image buffers
 // and the per-blob work lists, reused from frame to frame (no allocation in steady state);
 // one object per thread.
@@ -104,6 +110,7 @@ class CameraMarbleDetector {
   std::vector<std::uint32_t> sample_;  // the subset of active_ that scores hypotheses
   std::vector<std::uint32_t> inliers_, refined_inliers_;  // of the cone being refined
   std::vector<char> used_;
+  std::vector<ContourTriple> triples_;
   std::vector<Eigen::Vector3d> accepted_centres_;
 };
 

@@ -156,6 +156,34 @@ TEST(CameraMarbles, ShadedMarble) {
   EXPECT_NEAR(found[0].distance, 3.0, 0.05 * 3.0);
 }
 
+// The hypothesis triples along a contour of m points: a short visible arc (an eighth of the
+// contour, anywhere on it) holds whole triples, some triples span most of the outline, and
+// their number stays below 4 × 96 whatever m is (the cost of a blob).
+TEST(CameraMarbles, ContourTriplesCoverShortArcsAndWholeOutlines) {
+  std::vector<ContourTriple> triples;
+  for (const std::size_t m : {20u, 48u, 60u, 97u, 200u, 433u, 700u}) {
+    contourTriples(m, &triples);
+    ASSERT_FALSE(triples.empty()) << m;
+    EXPECT_LE(triples.size(), 4u * 96u) << m;  // starts: m / floor(m / 48) < 96
+    auto ahead = [m](std::uint32_t from, std::uint32_t to) { return (to + m - from) % m; };
+    std::size_t widest = 0;
+    for (const auto& t : triples) {
+      ASSERT_LT(std::max({t.a, t.b, t.c}), m);
+      EXPECT_TRUE(t.a != t.b && t.b != t.c && t.a != t.c) << m;
+      widest = std::max(widest, std::min({ahead(t.a, t.b), ahead(t.b, t.c), ahead(t.c, t.a)}));
+    }
+    EXPECT_GE(widest, m / 3) << m << ": no triple spread over the whole outline";
+    if (m < 48) continue;  // fewer points than starts: every position starts triples
+    const std::size_t arc = (m + 7) / 8;
+    for (std::uint32_t w = 0; w < m; ++w) {
+      const bool inside = std::any_of(triples.begin(), triples.end(), [&](const auto& t) {
+        return ahead(w, t.a) < arc && ahead(w, t.b) < arc && ahead(w, t.c) < arc;
+      });
+      ASSERT_TRUE(inside) << "m " << m << ": no triple within positions " << w << " + " << arc;
+    }
+  }
+}
+
 // The hypothesis sampling along the contour (triples a gap and two gaps apart, at several
 // gaps, from about 48 starts on the contour that remains after each cone): a marble of which
 // a wall leaves only a segment of a third of the diameter is still measured right; the
