@@ -169,7 +169,10 @@ BENCHMARK(BM_IncrementalLines);
 BENCHMARK(BM_SplitAndMerge);
 BENCHMARK(BM_NoiseEstimate);
 BENCHMARK(BM_LidarMarbles);
-BENCHMARK(BM_CameraMarbles)->Unit(benchmark::kMillisecond);
+// Process CPU time: OpenCV may run work on its own threads, which thread time would miss.
+// The 64 frames (15 MB) do not stay in the caches: each frame is read from memory, where a
+// frame the node has just received and decoded would be in the cache (a pessimistic figure).
+BENCHMARK(BM_CameraMarbles)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_FullScanPipeline)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
