@@ -291,8 +291,7 @@ TEST(CameraMarbles, BlueTestIsOpenCvsHsvWindow) {
   }
 }
 
-// A marble seen through a two-pixel gap between walls, and one whose blob is found on the
-// coarse rows only through a thin top: the full-resolution blob is recovered whole.
+// A marble seen through a slot between two walls: a band of 0.8 radius across.
 TEST(CameraMarbles, NarrowSliverBetweenWallsIsMeasured) {
   SyntheticImage image;
   image.drawMarble(3.0, 0.0);
@@ -305,6 +304,23 @@ TEST(CameraMarbles, NarrowSliverBetweenWallsIsMeasured) {
   CameraMarbleDetector detector;
   const auto found = detector.detect(image.frame(), Pose2D{});
   ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].distance, 3.0, 0.05 * 3.0);
+}
+
+// The mask is first computed on every fourth row, then at full resolution in a box around
+// each blob, grown until its rim holds no blue: a one-pixel line off the marble, on a row
+// between the coarse ones, running to the image border, is part of the blob, so the blob
+// touches the border (a box that did not grow would cut the line off).
+TEST(CameraMarbles, BlobBoxGrowsToTheWholeBlob) {
+  SyntheticImage image;
+  image.drawMarble(3.0, 0.1);
+  const cv::Vec3d c = image.project(3.0, 0.1);
+  const int row = 4 * static_cast<int>(c[1] / 4) + 2;  // not a coarse row
+  cv::line(image.rgb, cv::Point(int(c[0]), row), cv::Point(319, row), cv::Scalar(0, 0, 204));
+  CameraMarbleDetector detector;
+  const auto found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(found[0].touches_border);
   EXPECT_NEAR(found[0].distance, 3.0, 0.05 * 3.0);
 }
 
