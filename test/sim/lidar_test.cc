@@ -167,6 +167,32 @@ TEST(LidarTest, GrazingRaysMatchAnalytic) {
   }
 }
 
+// A wall drawn in the image as a diagonal line of cells touches itself only at cell
+// corners. A beam through such a corner passes between two wall cells with no free face
+// between them: the traversal steps one axis at a time (the row first on a tie), so it
+// enters a wall cell there and must never slip through to the free cell beyond.
+TEST(LidarTest, ABeamThroughTheCornerOfTwoDiagonalWallCellsStopsThere) {
+  // 1 m cells (every coordinate below exact in binary); walls where col == row.
+  const GridMap grid = makeGrid(20, 20, 1.0, Vec2(0, 0),
+                                [](double x, double y) { return std::floor(x) == std::floor(y); });
+  const Scene scene{&grid, 2.0, {}};
+  const double to_corner = std::sqrt(0.5);
+  for (int c = 2; c < 17; ++c) {
+    // From the free cell south-east of the corner (c + 1, c + 1), north-west through it,
+    // and back from the free cell north-west of it; then just off the corner each way.
+    const Vec2 south_east(c + 1.5, c + 0.5), north_west(c + 0.5, c + 1.5);
+    for (const double off : {0.0, 1e-7, -1e-7}) {
+      // off 0: both components equal in magnitude, so the two grid lines tie exactly.
+      const Vec2 nw = off == 0.0 ? Vec2(-1, 1).normalized()
+                                 : Vec2(std::cos(3 * kPi / 4 + off), std::sin(3 * kPi / 4 + off));
+      EXPECT_NEAR(castRay(scene, south_east, nw, 0.4, 30.0), to_corner, 1e-6)
+          << "corner " << c + 1 << " from the south-east, off " << off;
+      EXPECT_NEAR(castRay(scene, north_west, -nw, 0.4, 30.0), to_corner, 1e-6)
+          << "corner " << c + 1 << " from the north-west, off " << off;
+    }
+  }
+}
+
 TEST(LidarTest, MarbleInFrontReadsItsSectionCircle) {
   const GridMap grid = boxWorld();
   const double radius = 0.5;

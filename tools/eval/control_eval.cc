@@ -27,6 +27,7 @@
 #include "control/control_loop.h"
 #include "sim/config.h"
 #include "sim/simulator.h"
+#include "tools/eval/control_eval_judging.h"
 #include "tools/eval/control_eval_scenarios.h"
 
 namespace mb = marblebot;
@@ -96,7 +97,8 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
     // Corridor waypoints: the next one once this one is passed closely enough.
     const bool final_leg = next + 1 == scenario.waypoints.size();
     const double to_waypoint = (pose.position() - scenario.waypoints[next]).norm();
-    if (final_leg && to_waypoint <= options.tolerance) {
+    if (final_leg &&
+        ctl::reachedByTruth(pose.position(), scenario.waypoints[next], options.tolerance)) {
       r.reached = true;
       break;
     }
@@ -148,7 +150,7 @@ RunResult runScenario(const mb::World& world, const mb::sim::SimConfig& sim_conf
 }
 
 // A run succeeds when it reached the goal without touching a wall.
-bool runSucceeded(const RunResult& r) { return r.reached && r.collisions == 0; }
+bool runSucceeded(const RunResult& r) { return ctl::runSucceeded(r.reached, r.collisions); }
 
 struct Summary {
   int runs = 0;
