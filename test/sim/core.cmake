@@ -25,10 +25,11 @@ if(TARGET marblebot-sim)
            COMMAND bash -c "$<TARGET_FILE:marblebot-sim> --world ${CMAKE_SOURCE_DIR}/test/integration/sim_worlds/corridor.yaml --config ${sim_bad_config} 2> err2.txt; s=$?; cat err2.txt; [ $s -eq 2 ] && [ $(wc -l < err2.txt) -eq 1 ] && grep -q drive.max_linear err2.txt"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # Lockstep with a lidar slower than the tick would wait out the timeout every other tick.
+  # Bounded by `timeout`: a sim that accepted the configuration would wait for peers forever.
   set(sim_slow_lidar ${CMAKE_CURRENT_BINARY_DIR}/slow_lidar.yaml)
   file(WRITE ${sim_slow_lidar} "lidar:\n  rate_hz: 5\n")
   add_test(NAME sim.lockstep_slow_lidar_exits_2
-           COMMAND bash -c "$<TARGET_FILE:marblebot-sim> --world ${CMAKE_SOURCE_DIR}/test/integration/sim_worlds/corridor.yaml --config ${sim_slow_lidar} --mode lockstep --lcm-url memq:// 2> err3.txt; s=$?; cat err3.txt; [ $s -eq 2 ] && [ $(wc -l < err3.txt) -eq 1 ] && grep -q 'slow_lidar.yaml: lidar.rate_hz' err3.txt"
+           COMMAND bash -c "timeout 20 $<TARGET_FILE:marblebot-sim> --world ${CMAKE_SOURCE_DIR}/test/integration/sim_worlds/corridor.yaml --config ${sim_slow_lidar} --mode lockstep --lcm-url memq:// 2> err3.txt; s=$?; cat err3.txt; [ $s -eq 2 ] && [ $(wc -l < err3.txt) -eq 1 ] && grep -q 'slow_lidar.yaml: lidar.rate_hz' err3.txt"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME sim.smoke_drive_bad_script_exits_2
            COMMAND bash -c "$<TARGET_FILE:marblebot-smoke-drive> --script 'fly 2 s' --lcm-url memq://; [ $? -eq 2 ]")
