@@ -35,6 +35,7 @@
 #include "common/input_error.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/rng.h"
 #include "sim/config.h"
 #include "sim/simulator.h"
 #include "tools/eval/control_eval_scenarios.h"
@@ -89,8 +90,10 @@ std::vector<mb::Vec2> randomGoals(const mb::World& world, int n, std::uint64_t s
   const double h = world.grid.heightMetres();
   const mb::Vec2 o = world.grid.origin();
   while (static_cast<int>(goals.size()) < n) {
-    const mb::Vec2 g(o.x() + std::uniform_real_distribution<double>(0, w)(rng),
-                     o.y() + std::uniform_real_distribution<double>(0, h)(rng));
+    // The project's own draws (common/rng.h): the same goals with any standard library.
+    const double gx = mb::uniform(rng, 0.0, w);
+    const double gy = mb::uniform(rng, 0.0, h);
+    const mb::Vec2 g(o.x() + gx, o.y() + gy);
     const double d = (g - from).norm();
     if (walls.coarse(g) < 0.7 || d < 1.5 || d > 8.0 || !walls.lineClear(from, g, 0.45)) continue;
     goals.push_back(g);

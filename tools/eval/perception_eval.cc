@@ -20,6 +20,7 @@
 
 #include "common/cli.h"
 #include "common/input_error.h"
+#include "common/rng.h"
 #include "common/world.h"
 #include "perception/pipeline.h"
 #include "tools/eval/perception_pictures.h"
@@ -230,7 +231,7 @@ void scoreCameraAt(const std::vector<sim::SceneMarble>& marbles, const PoseData&
 void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig& config,
                 std::mt19937_64& rng, int n, Counts* counts, const std::string& picture) {
   sim::CameraConfig camera;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
   CameraMarbleDetector detector(config.camera);
   int drawn = 0;
   for (int k = 0, tries = 0; k < n && tries < 50 * n; ++tries) {
@@ -241,7 +242,11 @@ void scorePairs(const World& world, const FreeSpace& free, const PipelineConfig&
     const double b1 = (u(rng) - 0.5) * 0.6;
     const double beta1 = std::asin(0.5 / d1), beta2 = std::asin(0.5 / d2);
     // Angular offset between 30 % and 90 % of the sum of the angular radii: they overlap.
-    const double off = (0.3 + 0.6 * u(rng)) * (beta1 + beta2) * (u(rng) < 0.5 ? -1 : 1);
+    // Two statements: the operands of * are unsequenced, so one expression drawing twice
+    // would give compilers the choice of order.
+    const double spread = 0.3 + 0.6 * u(rng);
+    const double side = u(rng) < 0.5 ? -1 : 1;
+    const double off = spread * (beta1 + beta2) * side;
     const Vec2 cam = toParent(pose, Vec2(camera.mount_x, 0));
     auto at = [&](double d, double b) -> Vec2 {
       const double h = std::sqrt(d * d - 0.15 * 0.15);
@@ -283,7 +288,7 @@ void scoreMap(const World& world, const FreeSpace& free, PipelineConfig config, 
   sim::LidarConfig lidar;
   lidar.noise_sigma = noise;
   Pose2D pose = world.robot_start;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
   auto open = [&](const Pose2D& p, double heading) {
     return sim::castRay(scene, p.position(), Vec2(std::cos(heading), std::sin(heading)), 0.4, 10.0);
   };
@@ -342,7 +347,7 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
                bool pictures) {
   Counts counts;
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
   sim::LidarConfig lidar;
   lidar.noise_sigma = noise;
   const sim::CameraConfig camera;

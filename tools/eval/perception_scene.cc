@@ -1,6 +1,7 @@
 #include "tools/eval/perception_scene.h"
 
 #include "common/clearance.h"
+#include "common/rng.h"
 #include "sim/marble_spawn.h"
 
 namespace marblebot::perception::eval {
@@ -15,7 +16,7 @@ double FreeSpace::clearance(const Vec2& p) const { return clearanceAt(clearance_
 
 std::optional<Vec2> FreeSpace::sample(std::mt19937_64& rng, double lo, double hi, const Vec2* near,
                                       double near_radius) const {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
   for (int attempt = 0; attempt < 20000; ++attempt) {
     Vec2 p = Vec2::Zero();
     if (near) {
@@ -23,7 +24,10 @@ std::optional<Vec2> FreeSpace::sample(std::mt19937_64& rng, double lo, double hi
       p = *near + r * Vec2(std::cos(a), std::sin(a));
     } else {
       const Pixel c = cells_[static_cast<std::size_t>(u(rng) * cells_.size()) % cells_.size()];
-      p = world_.grid.pixelCentre(c) + world_.grid.resolution() * Vec2(u(rng) - 0.5, u(rng) - 0.5);
+      // Sequenced draws: function arguments are evaluated in an unspecified order.
+      const double dx = u(rng) - 0.5;
+      const double dy = u(rng) - 0.5;
+      p = world_.grid.pixelCentre(c) + world_.grid.resolution() * Vec2(dx, dy);
     }
     if (!world_.grid.isFree(p)) continue;
     const double c = clearance(p);
