@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 #include <marblebot/heartbeat_t.hpp>
+#include <nlohmann/json.hpp>
 
 #include "common/log.h"
 
@@ -56,7 +57,7 @@ LcmNode::~LcmNode() = default;
 void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
                          Subscription* subscription) {
   try {
-    subscription->handler(buffer);
+    subscription->node->timeWork([&] { subscription->handler(buffer); });
   } catch (const std::exception& e) {
     subscription->node->noteHandlerError(channel, e.what());
   } catch (...) {
@@ -92,6 +93,15 @@ void LcmNode::publishHeartbeat() {
   beat.messages_in = counters_.messages_in;
   beat.decode_errors = counters_.decode_errors;
   beat.dropped = counters_.dropped;
+  beat.answered = ledger_.answered();
+  beat.skipped = ledger_.skipped();
+  beat.late = ledger_.late();
+  beat.compute_p50_ms = timing_.tick_compute.quantile(0.5);
+  beat.compute_p99_ms = timing_.tick_compute.quantile(0.99);
+  beat.compute_ms = timing_.compute_ms;
+  beat.decode_ms = timing_.decode_ms;
+  beat.encode_ms = timing_.encode_ms;
+  beat.send_ms = timing_.send_ms;
   lcm_->publish("HEARTBEAT", &beat);
 }
 
@@ -117,6 +127,44 @@ bool LcmNode::spinOnce(int timeout_ms) {
   }
   heartbeatIfDue();
   return !stopRequested();
+}
+
+int LcmNode::drain() {
+  int n = 0;
+  while (lcm_->handleTimeout(0) > 0) ++n;
+  return n;
+}
+
+std::string LcmNode::summaryJson() const {
+  nlohmann::json streams = nlohmann::json::object();
+  for (const auto& [name, s] : ledger_.streams()) {
+    streams[name] = {{"received", s.received},
+                     {"answered", s.answered},
+                     {"late", s.late},
+                     {"skipped", s.skippedTotal()},
+                     {"skipped_by_reason", s.skipped}};
+  }
+  const DurationSamples& ticks = timing_.tick_compute;
+  const nlohmann::json summary{{"node", name_},
+                               {"messages_in", counters_.messages_in},
+                               {"decode_errors", counters_.decode_errors},
+                               {"dropped", counters_.dropped},
+                               {"answered", ledger_.answered()},
+                               {"skipped", ledger_.skipped()},
+                               {"late", ledger_.late()},
+                               {"inputs", streams},
+                               {"timing_ms",
+                                {{"ticks", ticks.count()},
+                                 {"compute_per_tick",
+                                  {{"mean", ticks.mean()},
+                                   {"p50", ticks.quantile(0.5)},
+                                   {"p99", ticks.quantile(0.99)},
+                                   {"max", ticks.quantile(1.0)}}},
+                                 {"compute", timing_.compute_ms},
+                                 {"decode", timing_.decode_ms},
+                                 {"encode", timing_.encode_ms},
+                                 {"send", timing_.send_ms}}}};
+  return summary.dump();
 }
 
 void LcmNode::spin() {

@@ -1,6 +1,8 @@
 // The thin LCM layer every node uses: one LCM handle, typed subscriptions that count
 // decode errors instead of crashing, HEARTBEAT at 1 Hz of wall time, and a clean exit on
-// SIGINT/SIGTERM. The logic a node runs lives in its part's library, not here.
+// SIGINT/SIGTERM. It also keeps the node's TickLedger (inputs answered, late, skipped) and
+// TickTiming (decode, compute, encode, send), reported in HEARTBEAT and summary(). The
+// logic a node runs lives in its part's library, not here.
 #pragma once
 
 #include <chrono>
@@ -13,6 +15,8 @@
 #include <vector>
 
 #include "common/log_limit.h"
+#include "common/tick_ledger.h"
+#include "common/tick_timing.h"
 
 namespace marblebot {
 
@@ -56,11 +60,15 @@ class LcmNode {
   void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
     auto raw = [this, channel, handler = std::move(handler)](const lcm::ReceiveBuffer* buffer) {
       Msg msg;
-      if (msg.decode(buffer->data, 0, buffer->data_size) < 0) {
+      const auto start = Clock::now();
+      const bool ok = msg.decode(buffer->data, 0, buffer->data_size) >= 0;
+      timing_.decode_ms += msSince(start);
+      if (!ok) {
         noteDecodeError(channel);
         return;
       }
       ++counters_.messages_in;
+      last_receive_utime_ = buffer->recv_utime;
       handler(msg);
     };
     subscribeRaw(channel, std::move(raw));
@@ -70,9 +78,19 @@ class LcmNode {
   void subscribeRaw(const std::string& channel,
                     std::function<void(const lcm::ReceiveBuffer*)> handler);
 
+  // Encodes into a buffer kept between calls, then sends: the two are timed apart.
   template <class Msg>
   void publish(const std::string& channel, const Msg& msg) {
-    lcm_->publish(channel, &msg);
+    const auto start = Clock::now();
+    const int size = msg.getEncodedSize();
+    if (encode_buffer_.size() < static_cast<std::size_t>(size)) encode_buffer_.resize(size);
+    if (msg.encode(encode_buffer_.data(), 0, size) < 0) {
+      throw std::runtime_error("cannot encode a message for " + channel);
+    }
+    const auto encoded = Clock::now();
+    lcm_->publish(channel, encode_buffer_.data(), static_cast<unsigned int>(size));
+    timing_.encode_ms += msBetween(start, encoded);
+    timing_.send_ms += msSince(encoded);
   }
 
   // Handles at most one message, waiting up to `timeout_ms`; sends a HEARTBEAT when one is
@@ -80,6 +98,9 @@ class LcmNode {
   bool spinOnce(int timeout_ms = 100);
   // spinOnce until a stop is requested.
   void spin();
+  // Handles every message already waiting, without blocking; returns how many. A
+  // realtime node calls it before acting, so that it acts on the newest input only.
+  int drain();
 
   // A message decoded but was rejected (out of range, wrong size, ...).
   void countDropped() { ++counters_.dropped; }
@@ -91,11 +112,38 @@ class LcmNode {
   // Sends a HEARTBEAT now (also done at 1 Hz by spinOnce).
   void publishHeartbeat();
 
+  // Inputs answered, late, skipped (see common/tick_ledger.h), in HEARTBEAT and summary().
+  TickLedger& ledger() { return ledger_; }
+  const TickLedger& ledger() const { return ledger_; }
+  // Time spent in handlers counts as the node's compute (less decoding and publishing);
+  // work outside a handler (a realtime node's act after drain(), the sim's loop) is
+  // counted through timeWork. endTick closes the sample of one answered tick.
+  template <class F>
+  void timeWork(F&& work) {
+    const auto start = Clock::now();
+    const double codec = timing_.codecMs();
+    work();
+    timing_.addCompute(msSince(start) - (timing_.codecMs() - codec));
+  }
+  void endTick() { timing_.endTick(); }
+  // When LCM received the message being handled (its receive thread's wall clock, µs):
+  // latency measurements compare it with the sender's wall clock on the same machine.
+  std::int64_t lastReceiveUtime() const { return last_receive_utime_; }
+  TickTiming& timing() { return timing_; }
+  const TickTiming& timing() const { return timing_; }
+  // The exit summary, one JSON object: counters, the ledger per stream, the timing.
+  std::string summaryJson() const;
+
   // True once SIGINT or SIGTERM arrived (or requestStop was called).
   static bool stopRequested();
   static void requestStop();
 
  private:
+  using Clock = std::chrono::steady_clock;
+  static double msBetween(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  }
+  static double msSince(Clock::time_point a) { return msBetween(a, Clock::now()); }
   void noteDecodeError(const std::string& channel);
   void noteHandlerError(const std::string& channel, const char* what);
   void heartbeatIfDue();
@@ -114,6 +162,10 @@ class LcmNode {
   std::unique_ptr<lcm::LCM> lcm_;
   std::vector<std::unique_ptr<Subscription>> handlers_;
   NodeCounters counters_;
+  TickLedger ledger_;
+  TickTiming timing_;
+  std::vector<std::uint8_t> encode_buffer_;
+  std::int64_t last_receive_utime_ = 0;
   LogLimit decode_log_{3};
   LogLimit handler_log_{3};
   std::int64_t sim_utime_ = 0;

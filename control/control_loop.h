@@ -59,6 +59,10 @@ class ControlLoop {
   std::optional<DriveOutput> offerGoal(const Goal& goal, std::int64_t tick);
 
   const std::optional<Goal>& goal() const { return goal_; }
+  // The tick of the scan held for its GOAL (wait_for_goal), if any.
+  std::optional<std::int64_t> heldScanTick() const {
+    return held_scan_ ? std::optional<std::int64_t>(held_scan_->tick) : std::nullopt;
+  }
 
  private:
   // The pose at `utime`, advanced along its own velocities if it is a little older.

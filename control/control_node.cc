@@ -1,13 +1,18 @@
 // marblebot-control: SCAN + pose + GOAL in, DRIVE out, one DRIVE per SCAN tagged with its
 // tick. All decisions are in marblebot_control (ControlLoop, FuzzyController); this file
 // converts messages, validates them (a bad one is counted and dropped) and logs changes.
+// Every SCAN is answered, or counted as skipped (HEARTBEAT, exit summary): held and then
+// replaced by a newer one (lockstep, the sim moved on), or passed over for a newer one
+// (--realtime: LCM's queue is drained first and only the newest SCAN is answered).
 #include <cmath>
+#include <iostream>
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/laser_scan_t.hpp>
 #include <marblebot/nav_goal_t.hpp>
 #include <marblebot/pose2d_t.hpp>
 
 #include "common/cli.h"
+#include "common/latest_input.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
 #include "common/log_limit.h"
@@ -28,8 +33,9 @@ bool validKind(std::int8_t kind) {
 
 class ControlNode {
  public:
-  ControlNode(const ctl::ControlConfig& config, const std::string& url)
-      : config_(config),
+  ControlNode(const ctl::ControlConfig& config, const std::string& url, bool realtime)
+      : realtime_(realtime),
+        config_(config),
         controller_(config.controller),
         loop_(controller_, config.loop),
         node_(kName, url) {
@@ -46,10 +52,21 @@ class ControlNode {
 
   int run() {
     node_.publishHeartbeat();  // lockstep waits for this before tick 0
-    node_.spin();
+    while (node_.spinOnce(100)) {
+      if (!realtime_) continue;
+      node_.drain();
+      if (auto scan = latest_scan_.take()) {
+        node_.timeWork([&] {
+          if (auto out = loop_.offerScan(*scan)) publish(*out);
+        });
+      }
+    }
+    node_.setState("stopping");
+    node_.publishHeartbeat();
+    std::cout << node_.summaryJson() << std::endl;
     mb::logInfo("stopping: ", node_.counters().messages_in, " messages in, ",
                 node_.counters().decode_errors, " decode errors, ", node_.counters().dropped,
-                " dropped");
+                " dropped; ", node_.ledger().summary());
     return mb::kExitOk;
   }
 
@@ -62,6 +79,14 @@ class ControlNode {
   void onScan(const mb::laser_scan_t& m) {
     ctl::Scan scan = mb::fromMessage(m);
     if (const char* problem = ctl::scanProblem(scan)) return drop(config_.channels.scan, problem);
+    node_.ledger().received("SCAN", m.tick);
+    if (realtime_) {
+      if (latest_scan_.offer(std::move(scan))) node_.ledger().skipped("SCAN", "superseded");
+      return;
+    }
+    if (loop_.heldScanTick() && *loop_.heldScanTick() < m.tick) {
+      node_.ledger().skipped("SCAN", "superseded");  // held for a GOAL that never came
+    }
     if (auto out = loop_.offerScan(scan)) publish(*out);
   }
 
@@ -96,18 +121,24 @@ class ControlNode {
     cmd.angular = out.drive.angular;
     node_.publish(config_.channels.drive, cmd);
     node_.setLastTick(out.tick);
+    if (out.mode != ctl::Mode::kScanTimeout) {  // the deadman's stop answers no SCAN
+      node_.ledger().answered("SCAN", out.tick);
+      node_.endTick();
+    }
     if (out.mode != last_mode_) {
       mb::logInfo("tick ", out.tick, ": ", ctl::modeName(out.mode));
       last_mode_ = out.mode;
     }
   }
 
+  bool realtime_;
   ctl::ControlConfig config_;
   ctl::FuzzyController controller_;
   ctl::ControlLoop loop_;
   mb::LcmNode node_;
   ctl::Mode last_mode_ = ctl::Mode::kNoGoal;
   mb::LogLimit drop_log_{20};
+  mb::LatestInput<ctl::Scan> latest_scan_;
 };
 
 }  // namespace
@@ -123,6 +154,7 @@ int main(int argc, char** argv) {
   std::string engine;
   std::string pose_channel;
   bool wait_goal = false;
+  bool realtime = false;
   mb::addLcmUrlOption(app, url);
   app.add_option("--config", config_path, "YAML parameters (see control/control.yaml)");
   app.add_option(
@@ -132,13 +164,16 @@ int main(int argc, char** argv) {
                  "pose source channel (overrides the config; default POSE_TRUTH)");
   app.add_flag("--wait-goal", wait_goal,
                "lockstep with a planner: answer SCAN k only once GOAL k is in");
+  app.add_flag("--realtime", realtime,
+               "realtime: answer only the newest SCAN waiting, count the others as skipped")
+      ->excludes("--wait-goal");
   return mb::runMain(kName, app, argc, argv, [&] {
     ctl::ControlConfig config =
         config_path.empty() ? ctl::defaultControlConfig() : ctl::loadControlConfig(config_path);
     if (!engine.empty()) config.controller.engine_path = engine;
     if (!pose_channel.empty()) config.channels.pose = pose_channel;
     if (wait_goal) config.loop.wait_for_goal = true;
-    ControlNode node(config, mb::resolveLcmUrl(url));
+    ControlNode node(config, mb::resolveLcmUrl(url), realtime);
     return node.run();
   });
 }

@@ -2,7 +2,11 @@
 // SCAN + POSE → LINES, MARBLES_LIDAR, MARBLES (every scan, tagged with its tick);
 // CAMERA + POSE → MARBLES_CAMERA; MARBLE_EVENT removes collected marbles; MAP at 1 Hz of
 // simulation time; the map is written as PNG + YAML on exit with --map-out.
+// Every SCAN and CAMERA tick is answered or counted as skipped (HEARTBEAT, exit summary):
+// by default each is processed in order (lockstep); with --realtime LCM's queue is
+// drained first and only the newest scan and frame are processed, the rest skipped.
 #include <CLI/CLI.hpp>
+#include <iostream>
 #include <map>
 #include <marblebot/image_t.hpp>
 #include <marblebot/laser_scan_t.hpp>
@@ -81,8 +85,11 @@ class DropCounts {
 
 class PerceptionNode {
  public:
-  PerceptionNode(LcmNode* node, PipelineConfig config, std::string pose_channel)
-      : node_(*node), pose_channel_(std::move(pose_channel)), pipeline_(std::move(config)) {
+  PerceptionNode(LcmNode* node, PipelineConfig config, std::string pose_channel, bool realtime)
+      : node_(*node),
+        pose_channel_(std::move(pose_channel)),
+        pipeline_(std::move(config)),
+        realtime_(realtime) {
     node_.subscribe<pose2d_t>(pose_channel_, [this](const pose2d_t& m) { onPose(m); });
     node_.subscribe<laser_scan_t>("SCAN", [this](const laser_scan_t& m) { onScan(m); });
     node_.subscribe<image_t>("CAMERA", [this](const image_t& m) { onImage(m); });
@@ -92,6 +99,13 @@ class PerceptionNode {
 
   const Pipeline& pipeline() const { return pipeline_; }
   const DropCounts& drops() const { return drops_; }
+
+  // Realtime: after LCM's queue is drained, what the pairing released is done, newest
+  // scan and newest frame only (see act()).
+  void actOnNewest() {
+    if (!realtime_) return;
+    node_.timeWork([&] { actOn(pairing_.takeEvents(), true); });
+  }
 
  private:
   // Bad input is counted (HEARTBEAT `dropped`, and per kind in its state) and dropped.
@@ -118,6 +132,7 @@ class PerceptionNode {
     if (auto problem = checkScan(scan, pipeline_.config())) {
       return drop("SCAN", problem->kind, problem->why);
     }
+    node_.ledger().received("SCAN", m.tick);
     if (!pairing_.addScan(m.tick)) {
       return drop("SCAN", "duplicate", "tick " + std::to_string(m.tick) + " came before");
     }
@@ -129,6 +144,7 @@ class PerceptionNode {
     if (auto problem = checkFrame(toFrame(m), m.pixel_format, m.data.size(), pipeline_.config())) {
       return drop("CAMERA", problem->kind, problem->why);
     }
+    node_.ledger().received("CAMERA", m.tick);
     if (!pairing_.addFrame(m.tick)) {
       return drop("CAMERA", "duplicate", "tick " + std::to_string(m.tick) + " came before");
     }
@@ -142,11 +158,30 @@ class PerceptionNode {
     }
   }
 
-  // Does what the pairing decided, in its order.
+  // Does what the pairing decided, in its order; in realtime mode later, in actOnNewest.
   void act() {
-    for (const PairingEvent& e : pairing_.takeEvents()) {
+    if (!realtime_) actOn(pairing_.takeEvents(), false);
+  }
+
+  // With `newest_only`, a scan (frame) to process is skipped when a later event processes
+  // a newer one: the node is behind, and stale marbles are worth nothing to the robot.
+  void actOn(const std::vector<PairingEvent>& events, bool newest_only) {
+    std::size_t last_scan = events.size(), last_frame = events.size();
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      if (events[i].action != PairingEvent::Action::kProcess) continue;
+      (events[i].sensor == Sensor::kScan ? last_scan : last_frame) = i;
+    }
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const PairingEvent& e = events[i];
       const Key key{e.stream, e.tick};
       const char* channel = e.sensor == Sensor::kScan ? "SCAN" : "CAMERA";
+      if (newest_only && e.action == PairingEvent::Action::kProcess &&
+          i != (e.sensor == Sensor::kScan ? last_scan : last_frame)) {
+        node_.ledger().skipped(channel, "superseded");
+        scans_.erase(key);
+        frames_.erase(key);
+        continue;
+      }
       switch (e.action) {
         case PairingEvent::Action::kRestart:
           // A simulator reset (fresh marbles) or a log played again: the marble list
@@ -157,6 +192,7 @@ class PerceptionNode {
           break;
         case PairingEvent::Action::kDrop:
           drop(channel, e.kind, e.why);
+          node_.ledger().skipped(channel, e.kind);
           scans_.erase(key);
           frames_.erase(key);
           break;
@@ -185,6 +221,7 @@ class PerceptionNode {
     }
     out.nmarbles = static_cast<int>(out.marbles.size());
     node_.publish("MARBLES_CAMERA", out);
+    node_.ledger().answered("CAMERA", m.tick);
   }
 
   void handleScan(std::int64_t tick, const perception::Scan& scan, const Pose2D& pose) {
@@ -237,6 +274,8 @@ class PerceptionNode {
     }
     node_.setLastTick(tick);
     node_.setSimTime(scan.utime);
+    node_.ledger().answered("SCAN", tick);
+    node_.endTick();  // a tick's compute: its frame (fused first), its scan, the map
   }
 
   void publishMap(std::int64_t utime) {
@@ -262,6 +301,7 @@ class PerceptionNode {
   std::map<Key, image_t> frames_;
   DropCounts drops_;
   std::int64_t last_map_utime_ = -1;
+  bool realtime_ = false;
 };
 
 }  // namespace
@@ -274,6 +314,7 @@ int main(int argc, char** argv) {
       "MARBLES (per scan tick) and MAP (1 Hz of simulation time)."};
   std::string url, config_path, map_out, pose_channel = "POSE_TRUTH", world_path, algorithm;
   double noise = -1.0;
+  bool realtime = false;
   marblebot::addLcmUrlOption(app, url);
   app.add_option("--config", config_path, "YAML parameters (see perception/perception.yaml)")
       ->check(CLI::ExistingFile);
@@ -287,6 +328,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"incremental", "split_and_merge"}));
   app.add_option("--lidar-noise", noise,
                  "fixed lidar range noise sigma, m (default: estimated from each sweep)");
+  app.add_flag("--realtime", realtime,
+               "realtime: process only the newest scan and frame waiting, count the others as "
+               "skipped (default: every one, in order, as lockstep needs)");
   return marblebot::runMain("marblebot-perception", app, argc, argv, [&] {
     PipelineConfig config =
         config_path.empty() ? PipelineConfig{} : loadPipelineConfig(config_path);
@@ -301,14 +345,20 @@ int main(int argc, char** argv) {
           static_cast<int>(std::ceil(world.grid.heightMetres() / config.map.resolution));
     }
     LcmNode node("marblebot-perception", resolveLcmUrl(url));
-    PerceptionNode perception(&node, config, pose_channel);
+    PerceptionNode perception(&node, config, pose_channel, realtime);
     logInfo("running: lines by ", algorithmName(config.line_algorithm), ", pose from ",
             pose_channel, ", map ", config.map.width, "x", config.map.height, " cells");
-    node.spin();
+    while (node.spinOnce(100)) {
+      if (!realtime) continue;
+      node.drain();
+      perception.actOnNewest();
+    }
+    node.publishHeartbeat();  // the final counts
+    std::cout << node.summaryJson() << std::endl;
     const std::string drops = perception.drops().summary();
-    logInfo("stopping: ", node.counters().messages_in, " messages in, ",
-            node.counters().decode_errors,
-            " undecodable, dropped: ", drops.empty() ? "none" : drops);
+    logInfo(
+        "stopping: ", node.counters().messages_in, " messages in, ", node.counters().decode_errors,
+        " undecodable, dropped: ", drops.empty() ? "none" : drops, "; ", node.ledger().summary());
     if (!map_out.empty()) {
       perception.pipeline().map().write(map_out);
       logInfo("map written to ", map_out, ".png and ", map_out, ".yaml");

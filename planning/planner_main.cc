@@ -5,7 +5,9 @@
 // PATH on change.
 //
 // Lockstep (DESIGN.md): tick k is answered once POSE_TRUTH k is in and, with
-// --wait-marbles (perception running), MARBLES k as well.
+// --wait-marbles (perception running), MARBLES k as well. Every pose tick is answered or
+// counted as skipped (HEARTBEAT, exit summary); with --realtime LCM's queue is drained
+// first and only the newest pose is answered, the others skipped.
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -22,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/cli.h"
+#include "common/latest_input.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
 #include "common/world.h"
@@ -41,6 +44,7 @@ struct Options {
   std::string url;
   std::string pose_channel = "POSE_TRUTH";
   bool wait_marbles = false;
+  bool realtime = false;
   bool quit_sim = false;
   bool segment = false;
   std::string order = "nearest";
@@ -76,6 +80,9 @@ class PlannerNode {
   int run() {
     node_.publishHeartbeat();  // lockstep waits for this before tick 0
     while (!sim_stopping_ && node_.spinOnce(100)) {
+      if (!options_.realtime) continue;
+      node_.drain();
+      if (auto pose = latest_pose_.take()) node_.timeWork([&] { answer(*pose); });
     }
     const pl::MissionStatus& s = mission_.status();
     nlohmann::json summary = {{"world", world_.name},
@@ -87,10 +94,12 @@ class PlannerNode {
                               {"distance", s.distance},
                               {"sim_time", last_utime_ * 1e-6},
                               {"last_tick", last_tick_}};
+    summary["lcm"] = nlohmann::json::parse(node_.summaryJson());
+    node_.publishHeartbeat();  // the final counts
     std::cout << summary.dump() << std::endl;
     mb::logInfo("stopping (mission ", s.state, "): ", node_.counters().messages_in,
                 " messages in, ", node_.counters().decode_errors, " decode errors, ",
-                node_.counters().dropped, " dropped");
+                node_.counters().dropped, " dropped; ", node_.ledger().summary());
     return s.state == "done" ? mb::kExitOk : mb::kExitFailure;
   }
 
@@ -108,6 +117,11 @@ class PlannerNode {
   void onPose(const mb::pose2d_t& m) {
     if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
       return drop(options_.pose_channel, "pose is not finite");
+    }
+    node_.ledger().received(options_.pose_channel, m.tick);
+    if (options_.realtime) {
+      if (latest_pose_.offer(m)) node_.ledger().skipped(options_.pose_channel, "superseded");
+      return;
     }
     poses_[m.tick] = m;
     answerReady();
@@ -129,6 +143,7 @@ class PlannerNode {
       mission_.onMarbles(m.utime, list);
       return;
     }
+    node_.ledger().received("MARBLES", m.tick);
     marbles_[m.tick] = {m.utime, std::move(list)};
     answerReady();
   }
@@ -160,22 +175,27 @@ class PlannerNode {
     while (!poses_.empty()) {
       const auto& [tick, pose] = *poses_.begin();
       if (tick <= last_tick_) {
+        node_.ledger().skipped(options_.pose_channel, "stale");
         poses_.erase(poses_.begin());
         continue;
       }
       if (options_.wait_marbles) {
         // MARBLES of an older tick than this pose will not come any more.
-        while (!marbles_.empty() && marbles_.begin()->first < tick)
+        while (!marbles_.empty() && marbles_.begin()->first < tick) {
+          node_.ledger().skipped("MARBLES", "no_pose");
           marbles_.erase(marbles_.begin());
+        }
         auto it = marbles_.find(tick);
         if (it == marbles_.end()) {
           // Keep waiting unless a newer pose shows that perception skipped this tick.
           if (poses_.size() <= 5) return;
           drop("MARBLES", "none for tick " + std::to_string(tick));
+          node_.ledger().skipped(options_.pose_channel, "no_marbles");
           poses_.erase(poses_.begin());
           continue;
         }
         mission_.onMarbles(it->second.first, it->second.second);
+        node_.ledger().answered("MARBLES", tick);
         marbles_.erase(it);
       }
       const mb::pose2d_t m = pose;
@@ -189,6 +209,7 @@ class PlannerNode {
     for (const std::string& line : step.log) mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
     last_tick_ = m.tick;
     last_utime_ = m.utime;
+    node_.ledger().answered(options_.pose_channel, m.tick);
     node_.setSimTime(m.utime);
     node_.setLastTick(m.tick);
     node_.setState(step.status.state);
@@ -217,6 +238,7 @@ class PlannerNode {
     node_.publish("GOAL", goal);
 
     publishStatus(step.status, m.utime, m.tick);
+    node_.endTick();
 
     if (step.ended && options_.quit_sim && !quit_sent_) {
       mb::sim_control_t quit{};
@@ -247,6 +269,7 @@ class PlannerNode {
   mb::LcmNode node_;
   std::map<std::int64_t, mb::pose2d_t> poses_;
   std::map<std::int64_t, std::pair<std::int64_t, std::vector<pl::MarbleSighting>>> marbles_;
+  mb::LatestInput<mb::pose2d_t> latest_pose_;
   std::int64_t last_tick_ = -1;
   std::int64_t last_utime_ = 0;
   bool sim_stopping_ = false;
@@ -270,6 +293,9 @@ int main(int argc, char** argv) {
   app.add_option("--pose-channel", o.pose_channel, "pose source channel")->capture_default_str();
   app.add_flag("--wait-marbles", o.wait_marbles,
                "lockstep with perception: answer tick k only once MARBLES k is in");
+  app.add_flag("--realtime", o.realtime,
+               "realtime: answer only the newest pose waiting, count the others as skipped")
+      ->excludes("--wait-marbles");
   app.add_flag("--quit-sim", o.quit_sim, "ask the simulator to quit when the mission ends");
   app.add_flag("--segment", o.segment, "segment the map into rooms even when it has labels");
   app.add_option("--order", o.order, "room order without a ROOM_PLAN: nearest or fixed")

@@ -2,7 +2,10 @@
 // POSE_TRUTH every tick, MARBLE_EVENT on collection, SIM_STATUS at 1 Hz of wall time, and
 // takes DRIVE and SIM_CONTROL; realtime, fast or lockstep (DESIGN.md "Time, ticks and
 // lockstep"). All decisions run on simulation time; the wall clock only paces realtime,
-// bounds the lockstep waits and rates SIM_STATUS/HEARTBEAT.
+// bounds the lockstep waits and rates SIM_STATUS/HEARTBEAT, and is measured (the exit
+// summary's timing_ms: physics, sensors, the lockstep wait, SCAN → DRIVE latency).
+// Every tick's DRIVE is counted (HEARTBEAT, summary): answered, skipped (lockstep: none
+// came in time; realtime: a newer one replaced it before the step) or late.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -20,6 +23,7 @@
 #include "common/cli.h"
 #include "common/data_path.h"
 #include "common/input_error.h"
+#include "common/latest_input.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
 #include "common/log_limit.h"
@@ -48,6 +52,26 @@ struct Options {
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
+
+// The wall clock LCM stamps received messages with (µs since the epoch).
+std::int64_t wallUtime() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+nlohmann::json toJson(const DurationSamples& d) {
+  return {{"count", d.count()},
+          {"mean", d.mean()},
+          {"p50", d.quantile(0.5)},
+          {"p99", d.quantile(0.99)},
+          {"max", d.quantile(1.0)}};
+}
+
+struct TimedDrive {
+  std::int64_t tick = 0;
+  DriveCommand command;
+};
 
 // The default world: the project's bigworld if it is there (by the data-file rule of
 // common/data_path.h, never a source path compiled in), else the reference one.
@@ -100,7 +124,9 @@ class SimNode {
       // Once per tick: after a SIM_CONTROL interrupted the wait, tick k's sensors are not
       // published (and their noise not drawn) a second time.
       if (published_tick_ != sim_.tick()) {
-        publishTick();
+        const auto start = Clock::now();
+        node_.timeWork([&] { publishTick(); });
+        sensors_ms_.add(secondsSince(start) * 1e3);
         published_tick_ = sim_.tick();
       }
       if (sim_.allCollected()) {
@@ -111,13 +137,20 @@ class SimNode {
         reason = "max_sim_time";
         break;
       }
+      const auto wait_start = Clock::now();
       if (!obtainCommand()) continue;  // interrupted by SIM_CONTROL: act on it first
-      sim_.advanceTick();
-      for (const auto& e : sim_.takeEvents()) {
-        node_.publish("MARBLE_EVENT", toEventMessage(e));
-        logInfo("marble ", e.id, " collected in room ", e.room, " at t = ", e.utime * 1e-6, " s, ",
-                e.remaining, " of ", e.total, " left");
-      }
+      wait_ms_.add(secondsSince(wait_start) * 1e3);
+      const auto step_start = Clock::now();
+      node_.timeWork([&] {
+        sim_.advanceTick();
+        for (const auto& e : sim_.takeEvents()) {
+          node_.publish("MARBLE_EVENT", toEventMessage(e));
+          logInfo("marble ", e.id, " collected in room ", e.room, " at t = ", e.utime * 1e-6,
+                  " s, ", e.remaining, " of ", e.total, " left");
+        }
+      });
+      physics_ms_.add(secondsSince(step_start) * 1e3);
+      node_.endTick();
       node_.setSimTime(sim_.utime());
       node_.setLastTick(sim_.tick());
       pace();
@@ -157,11 +190,21 @@ class SimNode {
 
   void onDrive(const drive_command_t& m) {
     const DriveCommand command{m.linear, m.angular};
+    node_.ledger().received("DRIVE", m.tick);
+    if (m.tick == scan_tick_ && !scan_answered_) {
+      scan_answered_ = true;
+      scan_to_drive_ms_.add(static_cast<double>(node_.lastReceiveUtime() - scan_sent_utime_) *
+                            1e-3);
+    }
     if (lockstep_) {
-      gate_.offer(m.tick, command);  // only the answer to the published tick counts
+      // Only the answer to the published tick counts; an older one came after the wait.
+      if (!gate_.offer(m.tick, command) && m.tick < gate_.expectedTick()) {
+        node_.ledger().lateArrival("DRIVE");
+      }
       return;
     }
-    apply(command);
+    // Realtime and fast: the newest DRIVE is applied before the next step.
+    if (latest_drive_.offer({m.tick, command})) node_.ledger().skipped("DRIVE", "superseded");
   }
 
   void apply(const DriveCommand& command) {
@@ -223,7 +266,11 @@ class SimNode {
   void publishTick() {
     if (sim_.lidarDue()) {
       sim_.scan(&ranges_);
-      node_.publish("SCAN", toScanMessage(sim_, ranges_));
+      const laser_scan_t scan = toScanMessage(sim_, ranges_);
+      scan_tick_ = scan.tick;
+      scan_answered_ = false;
+      scan_sent_utime_ = wallUtime();  // before encoding and sending: both are on the way
+      node_.publish("SCAN", scan);
     }
     if (sim_.cameraDue()) {
       sim_.camera(&image_);
@@ -238,6 +285,13 @@ class SimNode {
   bool obtainCommand() {
     if (!lockstep_) {
       drain();
+      if (auto drive = latest_drive_.take()) {
+        apply(drive->command);
+        node_.ledger().answered("DRIVE", drive->tick);
+        // DRIVE k normally arrives while the sim paces k+1 (it stepped right after
+        // publishing k); older than that, the robot drove on an old command for a tick.
+        if (drive->tick < sim_.tick() - 1) node_.ledger().lateArrival("DRIVE");
+      }
       return !control_changed_;
     }
     gate_.startWaiting(Clock::now());
@@ -245,6 +299,7 @@ class SimNode {
       if (control_changed_ || LcmNode::stopRequested()) return false;
       const auto now = Clock::now();
       if (gate_.expired(now)) {
+        node_.ledger().skipped("DRIVE", "timeout");
         if (gate_.noteTimeout()) {
           logWarn("lockstep: no DRIVE for tick ", sim_.tick(), " within ", gate_.timeoutSeconds(),
                   " s of wall time; holding the last command (", gate_.timeouts(), " timeouts)");
@@ -255,6 +310,7 @@ class SimNode {
       service();
     }
     apply(gate_.take());
+    node_.ledger().answered("DRIVE", gate_.expectedTick());
     return true;
   }
 
@@ -308,7 +364,13 @@ class SimNode {
         {"decode_errors", node_.counters().decode_errors},
         {"wall_time", wall},
         {"real_time_factor", wall > 0 ? sim_.simTime() / wall : 0.0},
-        {"final_pose", {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}}};
+        {"final_pose", {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}},
+        {"timing_ms",
+         {{"sensors", toJson(sensors_ms_)},
+          {"physics", toJson(physics_ms_)},
+          {"wait", toJson(wait_ms_)},
+          {"scan_to_drive", toJson(scan_to_drive_ms_)}}},
+        {"lcm", nlohmann::json::parse(node_.summaryJson())}};
     std::cout << summary.dump() << std::endl;
     logInfo("stopped (", reason, ") at t = ", sim_.simTime(), " s");
   }
@@ -327,6 +389,11 @@ class SimNode {
   double status_sim_ = 0.0, last_rtf_ = 0.0, paused_seconds_ = 0.0;
   std::vector<float> ranges_;
   RgbImage image_;
+  LatestInput<TimedDrive> latest_drive_;
+  // SCAN → DRIVE: the wall time the last SCAN went out, and whether its DRIVE came.
+  std::int64_t scan_tick_ = -1, scan_sent_utime_ = 0;
+  bool scan_answered_ = true;
+  DurationSamples sensors_ms_, physics_ms_, wait_ms_, scan_to_drive_ms_;
 };
 
 std::vector<std::string> splitList(const std::string& text) {
