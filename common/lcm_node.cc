@@ -67,7 +67,12 @@ void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& ch
 
 void LcmNode::subscribeRaw(const std::string& channel, RawHandler handler) {
   handlers_.push_back(std::make_unique<Subscription>(Subscription{this, std::move(handler)}));
-  lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
+  lcm::Subscription* subscription =
+      lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
+  // LCM drops a subscription's messages silently beyond 30 waiting. A node that is behind
+  // should see them, answer the newest and count the rest (realtime), and a burst should
+  // not vanish: kQueueCapacity.
+  if (subscription != nullptr) subscription->setQueueCapacity(kQueueCapacity);
 }
 
 bool LcmNode::stopRequested() { return g_stop.load(); }

@@ -31,6 +31,9 @@ class LcmUnavailable : public std::runtime_error {
 // this much on udpm URLs that do not set recv_buf_size themselves (the kernel caps it at
 // net.core.rmem_max).
 inline constexpr int kReceiveBufferBytes = 4 * 1024 * 1024;
+// Messages LCM keeps waiting per subscription (its default is 30, beyond which it drops
+// them without a word); the kernel's receive buffer bounds a burst before that.
+inline constexpr int kQueueCapacity = 200;
 // `url` with recv_buf_size=kReceiveBufferBytes added when it is a udpm URL without one.
 std::string withReceiveBuffer(const std::string& url);
 

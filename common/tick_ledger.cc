@@ -8,7 +8,7 @@ std::int64_t StreamCounts::skippedTotal() const {
   return n;
 }
 
-void TickLedger::received(const std::string& stream, std::int64_t tick) {
+void TickLedger::received(const std::string& stream, std::int64_t tick, bool gaps) {
   StreamCounts& counts = streams_[stream];
   ++counts.received;
   Sequence& seq = sequences_[stream];
@@ -16,7 +16,7 @@ void TickLedger::received(const std::string& stream, std::int64_t tick) {
     const std::int64_t step = tick - seq.newest;
     if (seq.stride == 0 || step < seq.stride) seq.stride = step;
     const std::int64_t missing = step / seq.stride - 1;
-    if (missing > 0) counts.skipped["lost"] += missing;
+    if (missing > 0 && gaps) counts.skipped["lost"] += missing;
   }
   // A restart (tick below the newest) starts the sequence over; a repeat changes nothing.
   if (tick != seq.newest) seq.newest = tick;

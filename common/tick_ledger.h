@@ -32,7 +32,9 @@ struct StreamCounts {
 
 class TickLedger {
  public:
-  void received(const std::string& stream, std::int64_t tick);
+  // `gaps` false: a gap is not a loss here, because the node counts the missing ticks
+  // itself (the lockstep sim's timeouts).
+  void received(const std::string& stream, std::int64_t tick, bool gaps = true);
   void answered(const std::string& stream, std::int64_t tick);
   void skipped(const std::string& stream, const std::string& reason, std::int64_t count = 1);
   // An input that arrived after the node had given up waiting for it (the sim stepped on).

@@ -190,7 +190,8 @@ class SimNode {
 
   void onDrive(const drive_command_t& m) {
     const DriveCommand command{m.linear, m.angular};
-    node_.ledger().received("DRIVE", m.tick);
+    // Lockstep counts a missing DRIVE once, as the timeout of its tick.
+    node_.ledger().received("DRIVE", m.tick, !lockstep_);
     if (m.tick == scan_tick_ && !scan_answered_) {
       scan_answered_ = true;
       scan_to_drive_ms_.add(static_cast<double>(node_.lastReceiveUtime() - scan_sent_utime_) *

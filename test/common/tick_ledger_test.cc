@@ -29,6 +29,12 @@ TEST(TickLedger, AGapInTheTicksIsCountedAsLost) {
   EXPECT_EQ(ledger.skipped(), 4);
 }
 
+TEST(TickLedger, GapsAreNotCountedWhereTheNodeCountsThemItself) {
+  TickLedger ledger;
+  for (int k : {0, 1, 5}) ledger.received("DRIVE", k, false);
+  EXPECT_EQ(ledger.skipped(), 0);
+}
+
 TEST(TickLedger, TheStrideOfASlowerStreamIsNotAGap) {
   TickLedger ledger;
   for (int k : {0, 2, 4, 6, 10}) ledger.received("CAMERA", k);

@@ -23,3 +23,16 @@ if(TARGET marblebot-sim AND TARGET marblebot-control AND TARGET control_judge)
   marblebot_integration_test(integration.control_random_goals TIMEOUT 150 COMMAND
     ${CONTROL_SCENARIO} ${SMALLWORLD} --seed 11 -- --random 10 --timeout 120)
 endif()
+
+# Issue 12, realtime: a node stopped during a burst answers the newest SCAN and counts every
+# other one as skipped.
+if(TARGET marblebot-control)
+  add_executable(chain_probe chain_probe.cc)
+  target_include_directories(chain_probe PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(chain_probe PRIVATE marblebot_lcm_node)
+  set_target_properties(chain_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  marblebot_warnings(chain_probe)
+  marblebot_integration_test(integration.chain_realtime_burst_counts_skips TIMEOUT 60 COMMAND
+    ${CMAKE_CURRENT_SOURCE_DIR}/chain_realtime_burst.sh $<TARGET_FILE:marblebot-control>
+    $<TARGET_FILE:chain_probe> ${CMAKE_SOURCE_DIR})
+endif()

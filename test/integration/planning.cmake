@@ -30,3 +30,13 @@ foreach(t mission_smallworld mission_fiveroom mission_chain_determinism launch_s
     set_tests_properties(integration.${t} PROPERTIES ENVIRONMENT BUILD_DIR=${CMAKE_BINARY_DIR})
   endif()
 endforeach()
+
+# Issue 12, nothing skipped silently: in lockstep every node answers every tick (0 skipped,
+# 0 late, from each node's exit summary).
+if(TEST integration.mission_smallworld)
+  marblebot_integration_test(integration.chain_lockstep_nothing_skipped TIMEOUT 240 COMMAND
+    ${CMAKE_CURRENT_SOURCE_DIR}/chain_lockstep_counts.sh ${CMAKE_SOURCE_DIR}
+    ${MISSION_OUT}/chain_counts ${WORLDS}/smallworld.yaml)
+  set_tests_properties(integration.chain_lockstep_nothing_skipped PROPERTIES
+                       ENVIRONMENT BUILD_DIR=${CMAKE_BINARY_DIR})
+endif()
