@@ -1,5 +1,7 @@
 #include "common/lcm_node.h"
 
+#include <sys/resource.h>
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -13,6 +15,14 @@ namespace marblebot {
 namespace {
 
 std::atomic<bool> g_stop{false};
+
+// The process's CPU time, every thread, user + system, ms.
+std::pair<double, double> cpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return {ms(usage.ru_utime), ms(usage.ru_stime)};
+}
 
 extern "C" void onStopSignal(int) { g_stop.store(true); }
 
@@ -134,6 +144,14 @@ bool LcmNode::spinOnce(int timeout_ms) {
   return !stopRequested();
 }
 
+void LcmNode::endTick() {
+  if (cpu_at_first_tick_ms_ < 0) {
+    const auto [user, system] = cpuMs();
+    cpu_at_first_tick_ms_ = user + system;
+  }
+  timing_.endTick();
+}
+
 int LcmNode::drain() {
   int n = 0;
   while (lcm_->handleTimeout(0) > 0) ++n;
@@ -150,25 +168,33 @@ std::string LcmNode::summaryJson() const {
                      {"skipped_by_reason", s.skipped}};
   }
   const DurationSamples& ticks = timing_.tick_compute;
-  const nlohmann::json summary{{"node", name_},
-                               {"messages_in", counters_.messages_in},
-                               {"decode_errors", counters_.decode_errors},
-                               {"dropped", counters_.dropped},
-                               {"answered", ledger_.answered()},
-                               {"skipped", ledger_.skipped()},
-                               {"late", ledger_.late()},
-                               {"inputs", streams},
-                               {"timing_ms",
-                                {{"ticks", ticks.count()},
-                                 {"compute_per_tick",
-                                  {{"mean", ticks.mean()},
-                                   {"p50", ticks.quantile(0.5)},
-                                   {"p99", ticks.quantile(0.99)},
-                                   {"max", ticks.quantile(1.0)}}},
-                                 {"compute", timing_.compute_ms},
-                                 {"decode", timing_.decode_ms},
-                                 {"encode", timing_.encode_ms},
-                                 {"send", timing_.send_ms}}}};
+  // The process's CPU time, every thread: LCM's receive thread copies every packet of the
+  // multicast group (230 KB camera frames included) whether the node subscribes or not.
+  // cpu_ticks: since the first tick closed, so without the start (a planner's room graph).
+  const auto [user, system] = cpuMs();
+  const nlohmann::json summary{
+      {"node", name_},
+      {"messages_in", counters_.messages_in},
+      {"decode_errors", counters_.decode_errors},
+      {"dropped", counters_.dropped},
+      {"answered", ledger_.answered()},
+      {"skipped", ledger_.skipped()},
+      {"late", ledger_.late()},
+      {"inputs", streams},
+      {"timing_ms",
+       {{"ticks", ticks.count()},
+        {"compute_per_tick",
+         {{"mean", ticks.mean()},
+          {"p50", ticks.quantile(0.5)},
+          {"p99", ticks.quantile(0.99)},
+          {"max", ticks.quantile(1.0)}}},
+        {"compute", timing_.compute_ms},
+        {"decode", timing_.decode_ms},
+        {"encode", timing_.encode_ms},
+        {"send", timing_.send_ms},
+        {"cpu_user", user},
+        {"cpu_system", system},
+        {"cpu_ticks", cpu_at_first_tick_ms_ < 0 ? 0.0 : user + system - cpu_at_first_tick_ms_}}}};
   return summary.dump();
 }
 

@@ -128,7 +128,7 @@ class LcmNode {
     work();
     timing_.addCompute(msSince(start) - (timing_.codecMs() - codec));
   }
-  void endTick() { timing_.endTick(); }
+  void endTick();
   // When LCM received the message being handled (its receive thread's wall clock, µs):
   // latency measurements compare it with the sender's wall clock on the same machine.
   std::int64_t lastReceiveUtime() const { return last_receive_utime_; }
@@ -169,6 +169,7 @@ class LcmNode {
   TickTiming timing_;
   std::vector<std::uint8_t> encode_buffer_;
   std::int64_t last_receive_utime_ = 0;
+  double cpu_at_first_tick_ms_ = -1.0;  // process CPU time when the first tick closed
   LogLimit decode_log_{3};
   LogLimit handler_log_{3};
   std::int64_t sim_utime_ = 0;

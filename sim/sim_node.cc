@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
 #include <marblebot/sim_control_t.hpp>
@@ -192,10 +193,11 @@ class SimNode {
     const DriveCommand command{m.linear, m.angular};
     // Lockstep counts a missing DRIVE once, as the timeout of its tick.
     node_.ledger().received("DRIVE", m.tick, !lockstep_);
-    if (m.tick == scan_tick_ && !scan_answered_) {
-      scan_answered_ = true;
-      scan_to_drive_ms_.add(static_cast<double>(node_.lastReceiveUtime() - scan_sent_utime_) *
-                            1e-3);
+    // The first DRIVE of a SCAN's tick, however late (a realtime answer may come after
+    // the next SCAN went out): a metric that left late answers out would flatter p99.
+    if (const auto sent = scans_sent_.find(m.tick); sent != scans_sent_.end()) {
+      scan_to_drive_ms_.add(static_cast<double>(node_.lastReceiveUtime() - sent->second) * 1e-3);
+      scans_sent_.erase(sent);
     }
     if (lockstep_) {
       // Only the answer to the published tick counts; an older one came after the wait.
@@ -268,9 +270,9 @@ class SimNode {
     if (sim_.lidarDue()) {
       sim_.scan(&ranges_);
       const laser_scan_t scan = toScanMessage(sim_, ranges_);
-      scan_tick_ = scan.tick;
-      scan_answered_ = false;
-      scan_sent_utime_ = wallUtime();  // before encoding and sending: both are on the way
+      // Before encoding and sending: both are on the way. The last 100 SCANs are kept.
+      scans_sent_[scan.tick] = wallUtime();
+      if (scans_sent_.size() > 100) scans_sent_.erase(scans_sent_.begin());
       node_.publish("SCAN", scan);
     }
     if (sim_.cameraDue()) {
@@ -391,9 +393,8 @@ class SimNode {
   std::vector<float> ranges_;
   RgbImage image_;
   LatestInput<TimedDrive> latest_drive_;
-  // SCAN → DRIVE: the wall time the last SCAN went out, and whether its DRIVE came.
-  std::int64_t scan_tick_ = -1, scan_sent_utime_ = 0;
-  bool scan_answered_ = true;
+  // SCAN → DRIVE: the wall time each SCAN not yet answered went out, by tick.
+  std::map<std::int64_t, std::int64_t> scans_sent_;
   DurationSamples sensors_ms_, physics_ms_, wait_ms_, scan_to_drive_ms_;
 };
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """chain_report.py DIR --mode M ...: the table of tools/bench/chain from a launch folder.
 
-Per tick (wall ms, totals over the run divided by the sim's ticks): each node's own
+Per tick (wall ms, totals over the run divided by the sim's ticks; cpu: the process's CPU
+time, all threads, from getrusage, from the node's first tick to its exit): each node's own
 compute, decode, encode and send (LcmNode's TickTiming), the sim's sensors (render, less
 encode/send) and physics, and its lockstep wait. In lockstep the chain is sequential
 (sim -> perception -> planner -> control -> sim), so the wait less the nodes' own time is
@@ -47,7 +48,7 @@ def main():
           f"({a.log_bytes / ticks / 1e3:.0f} KB a tick)")
     print(f"\nper tick, wall ms (mean; {wall_ms:.3f} ms a tick in all)")
     print(f"{'node':<11}{'compute':>9}{'p50':>8}{'p99':>8}{'decode':>8}{'encode':>8}{'send':>8}"
-          f"{'own':>8}  skipped/late")
+          f"{'own':>8}{'cpu':>8}  skipped/late")
     own_chain = 0.0
     report = {"sim": sim, "ticks": ticks, "wall_ms_per_tick": wall_ms, "nodes": {},
               "load": a.load, "log_bytes": a.log_bytes, "config": a.config}
@@ -57,14 +58,19 @@ def main():
         tm = s["timing_ms"]
         per = {k: tm[k] / ticks for k in ("compute", "decode", "encode", "send")}
         own = sum(per.values())
+        cpu = tm.get("cpu_ticks", 0) / max(tm["ticks"], 1)
+        cpu_all = report.setdefault("cpu_ms_per_tick", 0.0) + cpu
+        report["cpu_ms_per_tick"] = cpu_all
         if name != "sim":
             own_chain += own
         c = tm["compute_per_tick"]
         print(f"{name:<11}{per['compute']:>9.3f}{c['p50']:>8.3f}{c['p99']:>8.3f}"
-              f"{per['decode']:>8.3f}{per['encode']:>8.3f}{per['send']:>8.3f}{own:>8.3f}"
+              f"{per['decode']:>8.3f}{per['encode']:>8.3f}{per['send']:>8.3f}{own:>8.3f}{cpu:>8.3f}"
               f"  {s['skipped']}/{s['late']}")
-        report["nodes"][name] = {"per_tick": per, "own": own, "compute_per_tick": c,
+        report["nodes"][name] = {"per_tick": per, "own": own, "cpu": cpu, "compute_per_tick": c,
                                  "skipped": s["skipped"], "late": s["late"]}
+    print(f"cpu: the processes' CPU time (every thread, user + system) per tick, "
+          f"{report.get('cpu_ms_per_tick', 0):.3f} ms in all (lcm-logger's not counted)")
     print(f"\nsim: sensors {t['sensors']['mean']:.3f} (incl. their encode/send), physics "
           f"{t['physics']['mean']:.3f}, wait for DRIVE {t['wait']['mean']:.3f} "
           f"(p50 {t['wait']['p50']:.3f}, p99 {t['wait']['p99']:.3f})")
