@@ -206,7 +206,9 @@ class SimNode {
       }
       return;
     }
-    // Realtime and fast: the newest DRIVE is applied before the next step.
+    // Realtime and fast: applied (and checked) at once, so the newest before a step is the
+    // one it drives with; one replaced before the step counts as skipped.
+    apply(command);
     if (latest_drive_.offer({m.tick, command})) node_.ledger().skipped("DRIVE", "superseded");
   }
 
@@ -289,7 +291,6 @@ class SimNode {
     if (!lockstep_) {
       drain();
       if (auto drive = latest_drive_.take()) {
-        apply(drive->command);
         node_.ledger().answered("DRIVE", drive->tick);
         // DRIVE k normally arrives while the sim paces k+1 (it stepped right after
         // publishing k); older than that, the robot drove on an old command for a tick.
