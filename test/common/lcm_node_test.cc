@@ -130,5 +130,42 @@ TEST(LcmNode, IdleMemqBusTimesOut) {
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(node.spinOnce(5));
 }
 
+// The ledger's totals and the timing go in HEARTBEAT and the exit summary.
+TEST(LcmNode, HeartbeatAndSummaryCarryTheLedgerAndTheTiming) {
+  LcmNode node("test-node", "memq://");
+  std::vector<heartbeat_t> beats;
+  int drives = 0;
+  node.subscribe<heartbeat_t>("HEARTBEAT", [&](const heartbeat_t& m) { beats.push_back(m); });
+  node.subscribe<drive_command_t>("DRIVE", [&](const drive_command_t& m) {
+    ++drives;
+    node.ledger().received("DRIVE", m.tick);
+  });
+  drive_command_t cmd{};
+  for (int k : {0, 1, 2, 5}) {
+    cmd.tick = k;
+    node.publish("DRIVE", cmd);
+  }
+  for (int k = 10; k < 60; ++k) {
+    cmd.tick = k;
+    node.publish("BURST", cmd);
+  }
+  node.drain();
+  EXPECT_EQ(drives, 4);
+  node.ledger().answered("DRIVE", 5);
+  node.ledger().skipped("DRIVE", "superseded", 3);
+  node.endTick();
+  node.publishHeartbeat();
+  node.drain();
+  ASSERT_FALSE(beats.empty());
+  EXPECT_EQ(beats.back().answered, 1);
+  EXPECT_EQ(beats.back().skipped, 5);  // lost 3, 4 + superseded 3
+  EXPECT_EQ(beats.back().late, 0);
+  EXPECT_GT(beats.back().send_ms, 0.0);
+  const std::string summary = node.summaryJson();
+  EXPECT_NE(summary.find("\"lost\":2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"superseded\":3"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"ticks\":1"), std::string::npos) << summary;
+}
+
 }  // namespace
 }  // namespace marblebot
