@@ -1,10 +1,13 @@
 #include "common/lcm_node.h"
 
+#include <sys/resource.h>
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <marblebot/heartbeat_t.hpp>
+#include <nlohmann/json.hpp>
 
 #include "common/log.h"
 
@@ -12,6 +15,14 @@ namespace marblebot {
 namespace {
 
 std::atomic<bool> g_stop{false};
+
+// The process's CPU time, every thread, user + system, ms.
+std::pair<double, double> cpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return {ms(usage.ru_utime), ms(usage.ru_stime)};
+}
 
 extern "C" void onStopSignal(int) { g_stop.store(true); }
 
@@ -56,7 +67,7 @@ LcmNode::~LcmNode() = default;
 void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
                          Subscription* subscription) {
   try {
-    subscription->handler(buffer);
+    subscription->node->timeWork([&] { subscription->handler(buffer); });
   } catch (const std::exception& e) {
     subscription->node->noteHandlerError(channel, e.what());
   } catch (...) {
@@ -66,7 +77,12 @@ void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& ch
 
 void LcmNode::subscribeRaw(const std::string& channel, RawHandler handler) {
   handlers_.push_back(std::make_unique<Subscription>(Subscription{this, std::move(handler)}));
-  lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
+  lcm::Subscription* subscription =
+      lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
+  // LCM drops a subscription's messages silently beyond 30 waiting. A node that is behind
+  // should see them, answer the newest and count the rest (realtime), and a burst should
+  // not vanish: kQueueCapacity.
+  if (subscription != nullptr) subscription->setQueueCapacity(kQueueCapacity);
 }
 
 bool LcmNode::stopRequested() { return g_stop.load(); }
@@ -92,6 +108,15 @@ void LcmNode::publishHeartbeat() {
   beat.messages_in = counters_.messages_in;
   beat.decode_errors = counters_.decode_errors;
   beat.dropped = counters_.dropped;
+  beat.answered = ledger_.answered();
+  beat.skipped = ledger_.skipped();
+  beat.late = ledger_.late();
+  beat.compute_p50_ms = timing_.tick_compute.quantile(0.5);
+  beat.compute_p99_ms = timing_.tick_compute.quantile(0.99);
+  beat.compute_ms = timing_.compute_ms;
+  beat.decode_ms = timing_.decode_ms;
+  beat.encode_ms = timing_.encode_ms;
+  beat.send_ms = timing_.send_ms;
   lcm_->publish("HEARTBEAT", &beat);
 }
 
@@ -117,6 +142,60 @@ bool LcmNode::spinOnce(int timeout_ms) {
   }
   heartbeatIfDue();
   return !stopRequested();
+}
+
+void LcmNode::endTick() {
+  if (cpu_at_first_tick_ms_ < 0) {
+    const auto [user, system] = cpuMs();
+    cpu_at_first_tick_ms_ = user + system;
+  }
+  timing_.endTick();
+}
+
+int LcmNode::drain() {
+  int n = 0;
+  while (lcm_->handleTimeout(0) > 0) ++n;
+  return n;
+}
+
+std::string LcmNode::summaryJson() const {
+  nlohmann::json streams = nlohmann::json::object();
+  for (const auto& [name, s] : ledger_.streams()) {
+    streams[name] = {{"received", s.received},
+                     {"answered", s.answered},
+                     {"late", s.late},
+                     {"skipped", s.skippedTotal()},
+                     {"skipped_by_reason", s.skipped}};
+  }
+  const DurationSamples& ticks = timing_.tick_compute;
+  // The process's CPU time, every thread: LCM's receive thread copies every packet of the
+  // multicast group (230 KB camera frames included) whether the node subscribes or not.
+  // cpu_ticks: since the first tick closed, so without the start (a planner's room graph).
+  const auto [user, system] = cpuMs();
+  const nlohmann::json summary{
+      {"node", name_},
+      {"messages_in", counters_.messages_in},
+      {"decode_errors", counters_.decode_errors},
+      {"dropped", counters_.dropped},
+      {"answered", ledger_.answered()},
+      {"skipped", ledger_.skipped()},
+      {"late", ledger_.late()},
+      {"inputs", streams},
+      {"timing_ms",
+       {{"ticks", ticks.count()},
+        {"compute_per_tick",
+         {{"mean", ticks.mean()},
+          {"p50", ticks.quantile(0.5)},
+          {"p99", ticks.quantile(0.99)},
+          {"max", ticks.quantile(1.0)}}},
+        {"compute", timing_.compute_ms},
+        {"decode", timing_.decode_ms},
+        {"encode", timing_.encode_ms},
+        {"send", timing_.send_ms},
+        {"cpu_user", user},
+        {"cpu_system", system},
+        {"cpu_ticks", cpu_at_first_tick_ms_ < 0 ? 0.0 : user + system - cpu_at_first_tick_ms_}}}};
+  return summary.dump();
 }
 
 void LcmNode::spin() {
