@@ -37,7 +37,7 @@ def main():
              "perception": last_json(f"{a.dir}/perception.out"),
              "planner": planner["lcm"] if planner else None,
              "control": last_json(f"{a.dir}/control.out"),
-             "learner": last_json(f"{a.dir}/learner.out")}
+             "learner": last_json(f"{a.dir}/learner.json")}
     ticks = max(sim["ticks"], 1)
     t = sim["timing_ms"]
     wall_ms = sim["wall_time"] * 1e3 / ticks
@@ -53,7 +53,7 @@ def main():
     report = {"sim": sim, "ticks": ticks, "wall_ms_per_tick": wall_ms, "nodes": {},
               "load": a.load, "log_bytes": a.log_bytes, "config": a.config}
     for name, s in nodes.items():
-        if s is None:
+        if s is None or "timing_ms" not in s:  # the learner: once per mission, no ticks
             continue
         tm = s["timing_ms"]
         per = {k: tm[k] / ticks for k in ("compute", "decode", "encode", "send")}
@@ -83,9 +83,12 @@ def main():
     print(f"SCAN -> DRIVE ({'the whole chain' if a.mode == 'lockstep' else 'control'}): "
           f"p50 {s2d['p50']:.3f} ms, p99 {s2d['p99']:.3f} ms, max {s2d['max']:.3f} ms "
           f"over {s2d['count']} ticks")
+    # The learner publishes ROOM_PLAN once, at mission start: it is in the stack but not in
+    # the per-tick chain, so only its exit summary (tools/launch's learner.json) is shown.
     if nodes["learner"] is None:
-        print("learner: not running (marblebot-learner not built; tools/launch starts it "
-              "when it is, and its exit summary is read from learner.out)")
+        print("learner: not running (no learner.json in the run folder)")
+    else:
+        print(f"learner (not in the per-tick chain): {json.dumps(nodes['learner'])}")
     if a.json:
         json.dump(report, open(a.json, "w"), indent=1)
 
