@@ -54,6 +54,9 @@ TEST_F(SimConfigTest, BadInputNamesFileAndField) {
   EXPECT_NE(errorOf("physics: { iterations: 2.5 }").find("expected an integer"), std::string::npos);
   EXPECT_NE(errorOf("timing: { tick_period: 0.101 }").find("timing.tick_period"),
             std::string::npos);
+  EXPECT_NE(errorOf("timing: { tick_period: 0 }").find("timing.tick_period: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf("physics: { step: 0 }").find("physics.step"), std::string::npos);
   EXPECT_NE(errorOf("drive: [1, 2]").find("drive: expected a mapping"), std::string::npos);
   EXPECT_NE(errorOf("drive: {").find("parse error"), std::string::npos);
   EXPECT_NE(errorOf("lidar: { range_max: -1 }").find("lidar.range_max"), std::string::npos);
