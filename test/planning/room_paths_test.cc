@@ -75,5 +75,18 @@ TEST(RoomPaths, TheRobotsRadiusClosesNarrowGaps) {
       std::isfinite(pathLengthsFrom(passableCells(clearance, 0.2), 0.1, {0, 0}, {east})[0]));
 }
 
+// The documented contract is clearance >= radius: a cell exactly one robot radius from the
+// nearest wall is passable (the robot touches nothing), one a hair closer is not.
+TEST(RoomPaths, ACellExactlyOneRadiusFromAWallIsPassable) {
+  cv::Mat clearance(1, 3, CV_32F);
+  clearance.at<float>(0, 0) = 0.29f;
+  clearance.at<float>(0, 1) = std::nextafter(0.29f, 0.0f);
+  clearance.at<float>(0, 2) = 1.0f;
+  const cv::Mat mask = passableCells(clearance, 0.29f);
+  EXPECT_EQ(mask.at<uchar>(0, 0), 1);
+  EXPECT_EQ(mask.at<uchar>(0, 1), 0);
+  EXPECT_EQ(mask.at<uchar>(0, 2), 1);
+}
+
 }  // namespace
 }  // namespace marblebot::planning
