@@ -254,5 +254,21 @@ TEST(MissionRooms, ASealedRoomIsGivenUpAndTheRestIsSearched) {
   EXPECT_TRUE(anyLine(run.log, "of room 2 at (")) << "each unreachable viewpoint is named";
 }
 
+TEST(MissionRooms, AMapWithoutRoomsEndsTheSearchAtOnceWithAnEmptyOrder) {
+  // A label image without a single room: the start is in no room and nothing is queued
+  // (not a room 0, which is no room).
+  const GridMap grid = boxMap(10.0, 10.0, {});
+  const cv::Mat labels(grid.height(), grid.width(), CV_32S, cv::Scalar(0));
+  const RoomGraph rooms = buildRoomGraph(grid, labels, RoomSource::kLabelImage);
+  const auto planner = makePathPlanner(grid, PlannerConfig{});
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Trace run = drive(mission, Pose2D{5.0, 5.0, 0.0}, 2000);
+  ASSERT_TRUE(mission.ended());
+  EXPECT_TRUE(mission.status().rooms_searched.empty());
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_TRUE(std::find(run.log.begin(), run.log.end(), "room order (nearest, no ROOM_PLAN): ") !=
+              run.log.end());
+}
+
 }  // namespace
 }  // namespace marblebot::planning
