@@ -7,6 +7,11 @@ marblebot_executable(marblebot-draw-world
   SOURCES draw_world.cc
   DEPS marblebot_common PkgConfig::YAMLCPP PkgConfig::OPENCV)
 
+# Generated test worlds: the cluttered office floor and the tiny arena (issue 10).
+marblebot_executable(marblebot-make-cluttered-world
+  SOURCES make_cluttered_world.cc
+  DEPS marblebot_common PkgConfig::OPENCV CLI11::CLI11)
+
 # Drives the simulator from a script (a lockstep peer for tests and smoke runs).
 if(TARGET marblebot_sim)
   marblebot_executable(marblebot-smoke-drive
