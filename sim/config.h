@@ -28,6 +28,10 @@ struct PhysicsConfig {
   // A wall contact counts as a new collision only after this long without contact, so
   // one push against a wall (contacts flickering from step to step) is one collision.
   double collision_release = 0.1;  // s
+  // Static walls: the occupancy grid itself as one ODE geom (sim/grid_collider.h), whose
+  // cost per step does not grow with the map's wall cells. false: the whole map merged
+  // into wall boxes in the hash space (before issue 10; kept for measurements).
+  bool grid_collider = true;
 };
 
 struct RobotConfig {

@@ -3,6 +3,7 @@
 set(MARBLEBOT_SIM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/config.cc
   ${CMAKE_CURRENT_LIST_DIR}/wall_boxes.cc
+  ${CMAKE_CURRENT_LIST_DIR}/grid_collider.cc
   ${CMAKE_CURRENT_LIST_DIR}/marble_spawn.cc
   ${CMAKE_CURRENT_LIST_DIR}/drive.cc
   ${CMAKE_CURRENT_LIST_DIR}/drive_script.cc

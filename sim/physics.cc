@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/grid_collider.h"
 #include "sim/wall_boxes.h"
 
 namespace marblebot::sim {
@@ -13,17 +14,21 @@ namespace {
 enum Kind { kFloor, kWall, kMarble, kChassis, kWheel, kTyre, kCaster };
 
 constexpr int kMaxContacts = 4;
+// The grid is one geom for all walls: a robot geom against a corner or between two
+// walls gets contacts from several cells' rectangles in one pair.
+constexpr int kMaxGridContacts = 8;
 
 // ODE's global state: initialised once per process, closed at exit.
 struct OdeLibrary {
   OdeLibrary() { dInitODE2(0); }
   ~OdeLibrary() { dCloseODE(); }
 };
-void ensureOde() { static OdeLibrary library; }
 
 void rotationFromYaw(double yaw, dMatrix3 r) { dRFromAxisAndAngle(r, 0, 0, 1, yaw); }
 
 }  // namespace
+
+void ensureOde() { static OdeLibrary library; }
 
 struct Physics::Tag {
   int kind = 0;
@@ -60,6 +65,7 @@ Physics::Physics(const World& world, const std::vector<SceneMarble>& marbles,
 }
 
 Physics::~Physics() {
+  grid_.reset();  // its geom first: destroying the space would destroy it too
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(robot_space_);
   dSpaceDestroy(static_space_);
@@ -72,9 +78,8 @@ dGeomID Physics::addTagged(dGeomID geom, int kind, int index) {
   return geom;
 }
 
-void Physics::buildStatic(const World& world, const std::vector<SceneMarble>& marbles) {
+void Physics::buildWallBoxes(const World& world) {
   const double h = world.wall_height;
-  addTagged(dCreatePlane(static_space_, 0, 0, 1, 0), kFloor, 0);
   std::vector<WallBox> boxes = borderBoxes(world.grid);
   for (const CellRect& rect : mergeWallCells(world.grid)) {
     boxes.push_back(toWallBox(world.grid, rect));
@@ -86,6 +91,16 @@ void Physics::buildStatic(const World& world, const std::vector<SceneMarble>& ma
     addTagged(geom, kWall, static_cast<int>(i));
   }
   wall_box_count_ = boxes.size();
+}
+
+void Physics::buildStatic(const World& world, const std::vector<SceneMarble>& marbles) {
+  addTagged(dCreatePlane(static_space_, 0, 0, 1, 0), kFloor, 0);
+  if (config_.physics.grid_collider) {
+    grid_ = std::make_unique<GridCollider>(world.grid, world.wall_height, static_space_);
+    addTagged(grid_->geom(), kWall, 0);
+  } else {
+    buildWallBoxes(world);
+  }
   int max_id = -1;
   for (const auto& m : marbles) max_id = std::max(max_id, m.id);
   marble_geoms_.assign(static_cast<std::size_t>(max_id + 1), nullptr);
@@ -171,14 +186,15 @@ void Physics::nearCallback(dGeomID a, dGeomID b) {
   if ((ta->kind == kTyre) != (tb->kind == kFloor) && (ta->kind == kTyre || ta->kind == kWheel)) {
     return;
   }
-  dContact contact[kMaxContacts];
+  dContact contact[kMaxGridContacts];
   if (tb->kind == kMarble) {
     if (config_.marbles.collect && dCollide(a, b, 1, &contact[0].geom, sizeof(dContact)) > 0) {
       current_.collected.push_back(tb->index);
     }
     return;
   }
-  const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
+  const int n = dCollide(a, b, tb->kind == kWall && grid_ ? kMaxGridContacts : kMaxContacts,
+                         &contact[0].geom, sizeof(dContact));
   if (n == 0) return;
   double mu = config_.physics.body_friction;
   bool rolling = false;

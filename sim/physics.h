@@ -16,9 +16,13 @@
 #include "common/geometry.h"
 #include "common/world.h"
 #include "sim/config.h"
+#include "sim/grid_collider.h"
 #include "sim/scene.h"
 
 namespace marblebot::sim {
+
+// Initialises ODE once per process (dInitODE2; dCloseODE at exit).
+void ensureOde();
 
 // What one physics step produced.
 struct StepContacts {
@@ -51,6 +55,7 @@ class Physics {
   double leftWheelRate() const;
   double rightWheelRate() const;
 
+  // Wall boxes in the static space (0 with the grid collider, which has one geom).
   std::size_t wallBoxCount() const { return wall_box_count_; }
 
   // Internal: ODE's near callback lands here.
@@ -59,6 +64,7 @@ class Physics {
  private:
   struct Tag;
   void buildStatic(const World& world, const std::vector<SceneMarble>& marbles);
+  void buildWallBoxes(const World& world);
   void buildRobot(const Pose2D& start);
   dGeomID addTagged(dGeomID geom, int kind, int index);
 
@@ -72,6 +78,7 @@ class Physics {
   std::vector<std::unique_ptr<Tag>> tags_;
   std::vector<dGeomID> marble_geoms_;  // by marble id (null for ids not spawned)
   std::size_t wall_box_count_ = 0;
+  std::unique_ptr<GridCollider> grid_;
 
   unsigned long ode_rand_seed_ = 0;  // this world's state of ODE's global RNG
 

@@ -18,9 +18,9 @@ struct SceneMarble {
 };
 
 struct Scene {
-  const GridMap* walls = nullptr;   // occupied cells are walls from the floor to wall_height
-  double wall_height = 2.0;         // m
-  std::vector<SceneMarble> marbles; // only marbles not yet collected
+  const GridMap* walls = nullptr;    // occupied cells are walls from the floor to wall_height
+  double wall_height = 2.0;          // m
+  std::vector<SceneMarble> marbles;  // only marbles not yet collected
 };
 
 }  // namespace marblebot::sim

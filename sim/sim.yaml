@@ -14,6 +14,7 @@ physics:
   contact_cfm: 1.0e-5
   contact_erp: 0.2
   collision_release: 0.1   # s without wall contact before a new contact is a new collision
+  grid_collider: true      # walls: the grid as one ODE geom; false: merged wall boxes
 robot:
   chassis_length: 0.445    # m
   chassis_width: 0.277

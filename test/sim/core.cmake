@@ -1,6 +1,7 @@
 # Unit tests of the simulator core (in-process, no LCM): physics, drive, marbles, config.
 marblebot_test(sim_core_test
-  SOURCES drive_test.cc drive_script_test.cc wall_boxes_test.cc marble_spawn_test.cc
+  SOURCES drive_test.cc drive_script_test.cc wall_boxes_test.cc grid_collider_test.cc
+          marble_spawn_test.cc
           physics_test.cc config_test.cc simulator_sensing_test.cc odometry_test.cc
   DEPS marblebot_sim)
 

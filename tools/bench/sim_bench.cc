@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,14 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// CPU time of this thread: on a machine shared with other jobs the wall clock also counts
+// the time the scheduler gave to others; the CPU time is what the simulator costs.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // A cheap deterministic wanderer, so the benchmark drives through rooms and into marbles
 // instead of pushing against one wall: straight on while the map is free 1 m ahead,
 // else turn on the spot.
@@ -41,10 +50,11 @@ DriveCommand wander(const Simulator& sim) {
 
 struct Result {
   std::string name;
-  double sim_seconds = 0, wall = 0, physics = 0, scan = 0, camera = 0;
+  double sim_seconds = 0, wall = 0, cpu = 0, physics = 0, scan = 0, camera = 0;
   long scans = 0, frames = 0;
   int collected = 0;
   double rtf() const { return sim_seconds / wall; }
+  double cpuRtf() const { return sim_seconds / cpu; }
 };
 
 Result run(const std::string& name, const World& world, SimConfig config, std::uint64_t seed,
@@ -58,6 +68,7 @@ Result run(const std::string& name, const World& world, SimConfig config, std::u
   RgbImage image;
   const auto ticks = static_cast<long>(std::lround(seconds / config.timing.tick_period));
   const auto start = Clock::now();
+  const double cpu_start = threadCpuSeconds();
   for (long k = 0; k < ticks; ++k) {
     if (sim.lidarDue()) {
       const auto t = Clock::now();
@@ -77,6 +88,7 @@ Result run(const std::string& name, const World& world, SimConfig config, std::u
     r.physics += secondsSince(t);
   }
   r.wall = secondsSince(start);
+  r.cpu = threadCpuSeconds() - cpu_start;
   r.sim_seconds = sim.simTime();
   r.collected = sim.marblesTotal() - sim.marblesRemaining();
   return r;
@@ -100,6 +112,7 @@ int runBench(const World& world, const SimConfig& config, std::uint64_t seed, do
                   << '\n';
       };
       line("real_time_factor", r.rtf(), "x");
+      line("cpu_real_time_factor", r.cpuRtf(), "x");
       line("physics_step", 1e6 * r.physics / (r.sim_seconds / config.physics.step), "us");
       if (r.scans) line("scan", 1e6 * r.scan / r.scans, "us");
       if (r.frames) line("camera_frame", 1e3 * r.camera / r.frames, "ms");
@@ -110,12 +123,12 @@ int runBench(const World& world, const SimConfig& config, std::uint64_t seed, do
               world.name.c_str(), world.marbles.count, static_cast<unsigned long long>(seed),
               seconds, config.physics.step,
               config.physics.quickstep ? "dWorldQuickStep" : "dWorldStep");
-  std::printf("%-22s %10s %10s %12s %10s %12s %10s\n", "case", "RTF", "wall s", "step us",
-              "scan us", "frame ms", "collected");
+  std::printf("%-22s %10s %10s %10s %12s %10s %12s %10s\n", "case", "RTF", "CPU RTF", "wall s",
+              "step us", "scan us", "frame ms", "collected");
   for (const auto& r : results) {
     const double step_us = 1e6 * r.physics / (r.sim_seconds / config.physics.step);
-    std::printf("%-22s %10.1f %10.2f %12.1f %10.1f %12.2f %10d\n", r.name.c_str(), r.rtf(), r.wall,
-                step_us, r.scans ? 1e6 * r.scan / r.scans : 0.0,
+    std::printf("%-22s %10.1f %10.1f %10.2f %12.1f %10.1f %12.2f %10d\n", r.name.c_str(), r.rtf(),
+                r.cpuRtf(), r.wall, step_us, r.scans ? 1e6 * r.scan / r.scans : 0.0,
                 r.frames ? 1e3 * r.camera / r.frames : 0.0, r.collected);
   }
   return 0;
