@@ -9,7 +9,7 @@ marblebot_library(marblebot_core
 # marblebot_common: worlds (images through OpenCV), clearance and wall distances, pictures.
 marblebot_library(marblebot_common
   SOURCES world.cc clearance.cc wall_distance.cc world_picture.cc world_layout.cc
-          cluttered_map.cc
+          cluttered_map.cc marble_capacity.cc
   DEPS marblebot_core PkgConfig::OPENCV)
 
 marblebot_library(marblebot_lcm_node

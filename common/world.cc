@@ -7,9 +7,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
+#include <sstream>
 
 #include "common/clearance.h"
 #include "common/input_error.h"
+#include "common/marble_capacity.h"
 #include "common/yaml_fields.h"
 
 namespace marblebot {
@@ -133,37 +135,20 @@ MarbleSpec readMarbles(const YAML::Node& node, const std::string& file) {
   return spec;
 }
 
-// Marbles placed on a square lattice of pitch 2r never overlap: if fewer lattice points
-// than marbles have room, the count cannot be honoured.
-int latticeCapacity(const World& world) {
-  const double r = world.marbles.radius;
-  const cv::Mat clearance = clearanceMetres(world.grid);
-  const Vec2 lo = world.grid.origin();
-  const double pitch = 2.0 * r * 1.001;
-  int capacity = 0;
-  for (double y = lo.y() + r; y < lo.y() + world.grid.heightMetres(); y += pitch) {
-    for (double x = lo.x() + r; x < lo.x() + world.grid.widthMetres(); x += pitch) {
-      const Vec2 p{x, y};
-      if (clearanceAt(clearance, world.grid, p) <= r) continue;
-      if ((p - world.robot_start.position()).norm() < r + kRobotStartKeepout) continue;
-      ++capacity;
-    }
-  }
-  return capacity;
-}
-
 void validate(World& world, const std::string& file) {
   if (!world.grid.isFree(world.robot_start.position())) {
     throw InputError(file, "robot.start", "the start is not in free space");
   }
   if (world.marbles.count > 0) {
-    const int capacity = latticeCapacity(world);
-    if (world.marbles.count > capacity) {
+    const auto count = static_cast<std::size_t>(world.marbles.count);
+    if (marbleCapacity(world.grid, marbleFit(world), count) < world.marbles.count) {
+      const int capacity = marbleCapacity(world.grid, marbleFit(world));
+      std::ostringstream radius;
+      radius << world.marbles.radius;
       throw InputError(file, "marbles.count",
-                       std::to_string(world.marbles.count) + " marbles of radius " +
-                           std::to_string(world.marbles.radius) +
-                           " m do not fit in the free space (room for about " +
-                           std::to_string(capacity) + ")");
+                       std::to_string(world.marbles.count) + " marbles of radius " + radius.str() +
+                           " m do not fit in the free space (" + std::to_string(capacity) +
+                           " fit)");
     }
   }
 }
@@ -265,6 +250,14 @@ RoomMap::RoomMap(int width, int height, std::vector<std::uint8_t> labels)
 int RoomMap::labelAt(Pixel p) const {
   if (labels_.empty() || p.col < 0 || p.row < 0 || p.col >= width_ || p.row >= height_) return 0;
   return labels_[static_cast<std::size_t>(p.row) * width_ + p.col];
+}
+
+MarbleFit marbleFit(const World& world) {
+  MarbleFit fit;
+  fit.radius = world.marbles.radius;
+  fit.start = world.robot_start.position();
+  fit.start_keepout = kRobotStartKeepout;
+  return fit;
 }
 
 int World::roomAt(const Vec2& world) const { return rooms.labelAt(grid.worldToPixel(world)); }

@@ -14,6 +14,7 @@
 
 #include "common/geometry.h"
 #include "common/grid_map.h"
+#include "common/marble_capacity.h"
 
 namespace marblebot {
 
@@ -65,6 +66,11 @@ struct World {
   // Free cells per room label, with area and centroid (labels ascending).
   std::vector<Room> roomSummary() const;
 };
+
+// The rules the loader checks the marble count with: the world's radius, its robot start
+// and the default start keep-out (0.6 m). marbleCapacity(world.grid, marbleFit(world)) is
+// how many fit (common/marble_capacity.h).
+MarbleFit marbleFit(const World& world);
 
 // The conventions of the original course setup, for bare floor plans.
 inline constexpr double kReferenceResolution = 0.7056;  // m/px, 2 × 25.4 / 72 rounded

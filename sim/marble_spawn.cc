@@ -8,14 +8,16 @@
 #include <string>
 
 #include "common/clearance.h"
+#include "common/marble_capacity.h"
 #include "common/rng.h"
 #include "common/wall_distance.h"
 
 namespace marblebot::sim {
 namespace {
 
-// Attempts per marble before the free space is declared too small.
-constexpr int kRoomPicks = 200;
+// Attempts per marble before the random draw gives up and the marbles are taken from the
+// packing instead (a world near its capacity: random placement jams long before it).
+constexpr int kRoomPicks = 20;
 constexpr int kAttemptsPerPick = 1000;
 
 struct Pool {
@@ -50,6 +52,38 @@ std::vector<Pool> candidatePools(const World& world, const SpawnRules& rules) {
   std::vector<Pool> pools;
   for (auto& [label, pool] : by_label) pools.push_back(std::move(pool));
   return pools;
+}
+
+// `count` marbles at points of the greedy packing (common/marble_capacity.h) in the cells
+// that may hold one (rooms with a weight), chosen by a seeded shuffle.
+std::vector<SceneMarble> fromPacking(const World& world, const SpawnRules& rules,
+                                     std::mt19937_64& rng) {
+  MarbleFit fit;
+  fit.radius = rules.radius;
+  fit.start = world.robot_start.position();
+  fit.start_keepout = rules.start_keepout;
+  fit.margin = rules.margin;
+  std::vector<Vec2> places = packMarbles(world.grid, fit);
+  const auto& weights = world.marbles.spawn_weights;
+  if (!weights.empty()) {
+    std::erase_if(places, [&](const Vec2& p) {
+      const auto w = weights.find(world.roomAt(p));
+      return w == weights.end() || w->second <= 0.0;
+    });
+  }
+  if (static_cast<int>(places.size()) < rules.count) {
+    throw std::runtime_error(std::to_string(rules.count) + " marbles of radius " +
+                             std::to_string(rules.radius) + " m do not fit in the free space (" +
+                             std::to_string(places.size()) + " fit)");
+  }
+  for (std::size_t i = places.size() - 1; i > 0; --i) {
+    std::swap(places[i], places[uniformIndex(rng, i + 1)]);
+  }
+  std::vector<SceneMarble> marbles;
+  for (int id = 0; id < rules.count; ++id) {
+    marbles.push_back({id, places[static_cast<std::size_t>(id)], rules.radius});
+  }
+  return marbles;
 }
 
 std::size_t choosePool(const std::vector<Pool>& pools, std::mt19937_64& rng) {
@@ -100,10 +134,7 @@ std::vector<SceneMarble> spawnMarbles(const World& world, const SpawnRules& rule
         placed = true;
       }
     }
-    if (!placed) {
-      throw std::runtime_error("could not place marble " + std::to_string(id) + " of " +
-                               std::to_string(rules.count) + " in the free space");
-    }
+    if (!placed) return fromPacking(world, rules, rng);
   }
   return marbles;
 }

@@ -19,7 +19,10 @@ struct SpawnRules {
 
 // `count` marbles with ids 0..count-1, none in or touching a wall, none overlapping
 // another, none within start_keepout of the robot start. Same world, rules and seed =>
-// the same marbles. Throws std::runtime_error if the free space cannot hold them.
+// the same marbles. Drawn at random; if a marble finds no place in 20,000 draws (a world
+// filled near its capacity) all are taken instead from the greedy packing of
+// common/marble_capacity.h, a seeded choice of its places. Throws std::runtime_error,
+// saying how many fit, if the free space cannot hold them.
 std::vector<SceneMarble> spawnMarbles(const World& world, const SpawnRules& rules,
                                       std::uint64_t seed);
 

@@ -1,7 +1,8 @@
 # tools: command-line tools around the stack (scripts live beside this file).
+# --info uses the simulator's box merge and the planner's segmentation.
 marblebot_executable(marblebot-world
   SOURCES world_tool.cc
-  DEPS marblebot_common nlohmann_json::nlohmann_json)
+  DEPS marblebot_common marblebot_sim marblebot_planning nlohmann_json::nlohmann_json)
 
 marblebot_executable(marblebot-draw-world
   SOURCES draw_world.cc

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <set>
 
+#include "common/marble_capacity.h"
 #include "common/wall_distance.h"
 #include "test/common/world_fixture.h"
 
@@ -94,6 +96,66 @@ TEST_F(MarbleSpawnTest, TooManyMarblesIsAnError) {
   rules.count = 500;
   rules.radius = 0.2;
   EXPECT_THROW(spawnMarbles(world, rules, 1), std::runtime_error);
+}
+
+// Clutter has single-cell posts that a rim check at 72 angles could miss: here the whole
+// disc is sampled every centimetre and every sample must be free.
+void expectDiscsFree(const World& world, const std::vector<SceneMarble>& marbles) {
+  for (const auto& m : marbles) {
+    for (double dx = -m.radius; dx <= m.radius; dx += 0.01) {
+      for (double dy = -m.radius; dy <= m.radius; dy += 0.01) {
+        if (dx * dx + dy * dy > m.radius * m.radius) continue;
+        ASSERT_TRUE(world.grid.isFree(m.position + Vec2{dx, dy}))
+            << "marble " << m.id << " at " << m.position.x() << "," << m.position.y();
+      }
+    }
+  }
+}
+
+std::string projectWorld(const std::string& name) {
+  return std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/" + name + ".yaml";
+}
+
+TEST_F(MarbleSpawnTest, NeverInsideClutter) {
+  const World world = loadWorld(projectWorld("cluttered"));
+  SpawnRules rules;
+  rules.count = world.marbles.count;
+  rules.radius = world.marbles.radius;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    const auto marbles = spawnMarbles(world, rules, seed);
+    expectValid(world, marbles, rules.start_keepout);
+    expectDiscsFree(world, marbles);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST_F(MarbleSpawnTest, TheArenaFilledToItsCapacity) {
+  // As many as fit: the random draw jams, the packing takes over; one more is refused
+  // with the count.
+  World world = loadWorld(projectWorld("arena"));
+  SpawnRules rules;
+  rules.radius = world.marbles.radius;
+  rules.count = marbleCapacity(world.grid, marbleFit(world));
+  world.marbles.count = rules.count;
+  ASSERT_GE(rules.count, 3);
+  std::set<std::pair<double, double>> first;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const auto marbles = spawnMarbles(world, rules, seed);
+    expectValid(world, marbles, rules.start_keepout);
+    expectDiscsFree(world, marbles);
+    if (HasFatalFailure()) return;
+    first.insert({marbles[0].position.x(), marbles[0].position.y()});
+  }
+  EXPECT_GT(first.size(), 1u);  // seeded, not one fixed layout
+  rules.count += 1;
+  try {
+    spawnMarbles(world, rules, 1);
+    FAIL() << "placed " << rules.count << " marbles";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("(" + std::to_string(rules.count - 1) + " fit)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(DistanceToObstacleTest, ExactToTheCellEdge) {
