@@ -1,11 +1,17 @@
 # tools: command-line tools around the stack (scripts live beside this file).
+# --info uses the simulator's box merge and the planner's segmentation.
 marblebot_executable(marblebot-world
   SOURCES world_tool.cc
-  DEPS marblebot_common nlohmann_json::nlohmann_json)
+  DEPS marblebot_common marblebot_sim marblebot_planning nlohmann_json::nlohmann_json)
 
 marblebot_executable(marblebot-draw-world
   SOURCES draw_world.cc
   DEPS marblebot_common PkgConfig::YAMLCPP PkgConfig::OPENCV)
+
+# Generated test worlds: the cluttered office floor and the tiny arena (issue 10).
+marblebot_executable(marblebot-make-cluttered-world
+  SOURCES make_cluttered_world.cc
+  DEPS marblebot_common PkgConfig::OPENCV CLI11::CLI11)
 
 # Drives the simulator from a script (a lockstep peer for tests and smoke runs).
 if(TARGET marblebot_sim)
