@@ -19,6 +19,9 @@ fusion:
   gate: 0.8                       # m, association distance
   confirm_hits: 2                 # sightings before a marble is published in MARBLES
   drop_misses: 4                  # lidar look-throughs that remove a marble
+  camera_confirms: true           # a lidar-only marble is a candidate until the camera sees it
+  camera_refute: 2                # frames that should have seen a candidate and did not: refuted
+  candidate_confidence: 0.3       # a candidate's confidence, relative to a confirmed marble's
 map:
   resolution: 0.1                 # m per cell
   width: 1000                     # cells (or --world sizes the map to a world)

@@ -260,9 +260,14 @@ class PerceptionNode {
     marble_list_t fused;
     fused.utime = scan.utime;
     fused.tick = tick;
-    for (const MarbleTrack& t : pipeline_.fusion().confirmed()) {
-      fused.marbles.push_back(
-          toMessage(t.id, t.position, pose, t.radius, t.confidence, marble_t::SOURCE_FUSED));
+    // Confirmed marbles (both sensors: source FUSED) and the candidates one sensor alone has
+    // seen (source LIDAR or CAMERA, low confidence); refuted ones are left out.
+    for (const MarbleTrack& t : pipeline_.fusion().published()) {
+      const bool confirmed = pipeline_.fusion().status(t) == TrackStatus::kConfirmed;
+      const std::int8_t source = confirmed           ? marble_t::SOURCE_FUSED
+                                 : t.lidar_hits == 0 ? marble_t::SOURCE_CAMERA
+                                                     : marble_t::SOURCE_LIDAR;
+      fused.marbles.push_back(toMessage(t.id, t.position, pose, t.radius, t.confidence, source));
     }
     fused.nmarbles = static_cast<int>(fused.marbles.size());
     node_.publish("MARBLES", fused);

@@ -135,6 +135,9 @@ std::vector<CameraMarble> Pipeline::processFrame(std::int64_t tick, const Camera
     detections.push_back({m.world, MarbleSource::kCamera, config_.camera.sphere_radius});
   }
   fusion_.addDetections(tick, detections);
+  // What this frame could see: the narrower half of its width either side of the axis.
+  const double half_width = std::min(frame.cx + 0.5, frame.width - 0.5 - frame.cx);
+  fusion_.checkFrame({frame.mount_x, std::atan2(half_width, frame.fx)}, robot);
   return marbles;
 }
 
@@ -178,6 +181,9 @@ PipelineConfig loadPipelineConfig(const std::string& path) {
   fusion.read("gate", &c.fusion.gate);
   fusion.read("confirm_hits", &c.fusion.confirm_hits);
   fusion.read("drop_misses", &c.fusion.drop_misses);
+  fusion.read("camera_confirms", &c.fusion.camera_confirms);
+  fusion.read("camera_refute", &c.fusion.camera_refute);
+  fusion.read("candidate_confidence", &c.fusion.candidate_confidence);
   fusion.finish();
   ConfigMap map = root.section("map");
   map.read("resolution", &c.map.resolution);

@@ -53,17 +53,20 @@ void Mission::onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& m
     if (!std::isfinite(m.position.x()) || !std::isfinite(m.position.y())) continue;
     auto it = marbles_.find(m.id);
     if (it == marbles_.end()) {
-      Marble fresh{m.position, utime, MarbleState::kPending};
+      Marble fresh{m.position, utime, MarbleState::kPending, m.confirmed};
       for (const Vec2& g : given_up_marbles_) {
         if ((g - m.position).norm() < config_.marble_match) fresh.state = MarbleState::kGivenUp;
       }
       it = marbles_.emplace(m.id, fresh).first;
       if (fresh.state == MarbleState::kPending) {
-        log("marble " + std::to_string(m.id) + " seen at " + at(m.position));
+        log("marble " + std::to_string(m.id) + " seen at " + at(m.position) +
+            (m.confirmed ? "" : " (a candidate)"));
       }
     }
     Marble& marble = it->second;
     marble.last_seen = utime;
+    if (m.confirmed && !marble.confirmed) log("marble " + std::to_string(m.id) + " confirmed");
+    marble.confirmed = m.confirmed;
     if (marble.state != MarbleState::kPending) continue;
     marble.position = m.position;
     if (marble.flagged) continue;
@@ -121,7 +124,8 @@ std::optional<int> Mission::nearestPendingMarble(const Vec2& robot) const {
   for (const auto& [id, m] : marbles_) {
     if (m.state != MarbleState::kPending || !implausible(m.position).empty()) continue;
     if (now_utime_ < m.retry_utime) continue;
-    const double d = (m.position - robot).norm();
+    // Confirmed marbles before candidates, nearest first within each.
+    const double d = (m.position - robot).norm() + (m.confirmed ? 0.0 : 1e6);
     if (d < best_d) best = id, best_d = d;
   }
   return best;
@@ -374,7 +378,9 @@ bool Mission::follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal) {
   // The last stretch to a marble in plain view (the path left is nearly straight) is a
   // KIND_MARBLE goal: control then drives into it instead of stopping short.
   const double straight = (t.position - robot).norm();
-  if (t.kind == GoalKind::kMarble && s.remaining <= config_.marble_approach &&
+  const auto marble = marbles_.find(t.id);
+  const bool confirmed = marble != marbles_.end() && marble->second.confirmed;
+  if (t.kind == GoalKind::kMarble && confirmed && s.remaining <= config_.marble_approach &&
       s.remaining <= 1.05 * straight + 0.2) {
     *goal = {GoalKind::kMarble, t.position, t.id, 0.0};
   } else {

@@ -13,7 +13,9 @@
 //   searched at once.
 // - A marble in MARBLES that is neither collected nor given up diverts the robot: a path to
 //   it, the last stretch as a KIND_MARBLE goal (control drives into it; the simulator
-//   collects it on touch). Then the search resumes where it was.
+//   collects it on touch). Then the search resumes where it was. Confirmed marbles
+//   (both sensors) come first; a candidate (one sensor) is approached along its path only
+//   until it is confirmed (then it is chased like any other) or perception drops it.
 // - Every target is reached along a planned path (PathPlanner), followed with a lookahead
 //   waypoint. No progress for `blocked_time`, or off the path: replan; after
 //   `max_replans` the target is given up. A target the planner rejects (in a wall,
@@ -96,6 +98,12 @@ struct MissionStep {
 struct MarbleSighting {
   int id = -1;
   Vec2 position = Vec2::Zero();
+  // Seen by both sensors (MARBLES source FUSED). A candidate one sensor alone has seen
+  // (source LIDAR or CAMERA, low confidence) may be an arc of a ragged wall or a cone fitted
+  // to a sliver: the mission heads for it, which brings it into the other sensor's view, but
+  // never drives into it (no KIND_MARBLE goal) until it is confirmed; perception drops it
+  // from MARBLES when the other sensor refutes it.
+  bool confirmed = true;
 };
 
 class Mission {
@@ -126,6 +134,7 @@ class Mission {
     Vec2 position;
     std::int64_t last_seen = 0;
     MarbleState state = MarbleState::kPending;
+    bool confirmed = true;         // by both sensors (see MarbleSighting)
     bool flagged = false;          // its implausible position was logged once
     int attempts = 0;              // approaches that got stuck
     std::int64_t retry_utime = 0;  // not chased again before this

@@ -137,7 +137,8 @@ class PlannerNode {
         drop("MARBLES", "marble " + std::to_string(x.id) + ": position is not finite");
         continue;
       }
-      list.push_back({x.id, mb::Vec2(x.x, x.y)});
+      // A candidate until both sensors have seen it (docs/perception.md, Fusion).
+      list.push_back({x.id, mb::Vec2(x.x, x.y), x.source == mb::marble_t::SOURCE_FUSED});
     }
     if (!options_.wait_marbles) {
       mission_.onMarbles(m.utime, list);

@@ -6,5 +6,6 @@ marblebot_test(perception_unit_tests
 
 # The evaluation's scoring rules and ground truth, the σ estimate and the shipped config.
 marblebot_test(perception_eval_tests
-  SOURCES perception_scoring_test.cc perception_truth_test.cc scan_noise_test.cc
+  SOURCES perception_scoring_test.cc perception_truth_test.cc scan_noise_test.cc free_space_test.cc
+          wall_truth_test.cc
   DEPS marblebot_perception_scoring PkgConfig::YAMLCPP)

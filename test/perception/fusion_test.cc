@@ -91,3 +91,124 @@ TEST(MarbleFusion, KeptWhenHiddenOrOutOfView) {
 
 }  // namespace
 }  // namespace marblebot::perception
+
+namespace marblebot::perception {
+namespace {
+
+// The camera's confirmation of lidar-only tracks (docs/perception.md, Fusion).
+MarbleDetection seen(double x, double y, MarbleSource s = MarbleSource::kLidar) {
+  return {Vec2(x, y), s, 0.5};
+}
+
+const CameraView kCamera{0.2, 0.5236};  // the simulator's: 60° field of view
+
+TEST(CameraConfirmation, ALidarOnlyTrackIsACandidateWithLowConfidence) {
+  MarbleFusion fusion;
+  fusion.addDetections(0, {seen(4, 0)});
+  fusion.addDetections(1, {seen(4, 0)});
+  ASSERT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kCandidate);
+  EXPECT_NEAR(fusion.tracks()[0].confidence, 0.3 * (1 - std::exp(-2.0 / 3.0)), 1e-12);  // 0.146
+  EXPECT_TRUE(fusion.confirmed().empty());
+  ASSERT_EQ(fusion.published().size(), 1u);
+  // The camera sees it: confirmed, with the full confidence of three sightings.
+  fusion.addDetections(2, {seen(4.1, 0.05, MarbleSource::kCamera)});
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kConfirmed);
+  EXPECT_NEAR(fusion.tracks()[0].confidence, 1 - std::exp(-1.0), 1e-12);  // 0.632
+  EXPECT_EQ(fusion.confirmed().size(), 1u);
+}
+
+TEST(CameraConfirmation, TheCameraRefutesACandidateInPlainViewAndASightingRevivesIt) {
+  MarbleFusion fusion;
+  // A ragged wall's arc at 4 m ahead, seen twice by the lidar; the sweep reaches it.
+  const Scan arc = testing::makeScan({{}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
+  for (int t = 0; t < 2; ++t) {
+    fusion.addDetections(t, {seen(4, 0)});
+    fusion.checkScan(t, arc, Pose2D{});
+  }
+  fusion.checkFrame(kCamera, Pose2D{});  // one frame without blue there: not yet
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kCandidate);
+  EXPECT_EQ(fusion.tracks()[0].camera_misses, 1);
+  fusion.checkFrame(kCamera, Pose2D{});  // the second: refuted, out of MARBLES
+  EXPECT_TRUE(fusion.tracks()[0].refuted);
+  EXPECT_TRUE(fusion.published().empty());
+  // The lidar's further arcs there stay unpublished (no new track, no new id).
+  fusion.addDetections(3, {seen(4.05, 0)});
+  ASSERT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_TRUE(fusion.published().empty());
+  // A camera sighting revives it, confirmed.
+  fusion.addDetections(4, {seen(4.1, 0, MarbleSource::kCamera)});
+  EXPECT_FALSE(fusion.tracks()[0].refuted);
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kConfirmed);
+}
+
+TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
+  const Scan open = testing::makeScan({{}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
+  const Scan wall_in_front = testing::makeScan({{{Vec2(2, -3), Vec2(2, 3)}}, {}}, Pose2D{});
+  struct Case {
+    const char* what;
+    Vec2 where;
+    const Scan* scan;
+  };
+  const std::vector<Case> cases{
+      {"out of the field of view (40° off the axis)", Vec2(4 * std::cos(0.7), 4 * std::sin(0.7)),
+       &open},
+      {"beyond the check range (9 m)", Vec2(9.2, 0), &open},
+      {"closer than 1 m", Vec2(1.0, 0), &open},
+      {"behind a wall the lidar sees at 2 m", Vec2(4, 0), &wall_in_front},
+      {"no sweep yet", Vec2(4, 0), nullptr},
+  };
+  for (const Case& c : cases) {
+    MarbleFusion fusion;
+    for (int t = 0; t < 2; ++t) {
+      fusion.addDetections(t, {seen(c.where.x(), c.where.y())});
+      if (c.scan) fusion.checkScan(t, *c.scan, Pose2D{});
+    }
+    for (int f = 0; f < 5; ++f) fusion.checkFrame(kCamera, Pose2D{});
+    ASSERT_EQ(fusion.tracks().size(), 1u) << c.what;
+    EXPECT_EQ(fusion.tracks()[0].camera_misses, 0) << c.what;
+    EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kCandidate) << c.what;
+  }
+}
+
+TEST(CameraConfirmation, AConfirmedMarbleStaysConfirmedWhenTheCameraLosesIt) {
+  MarbleFusion fusion;
+  const Scan arc = testing::makeScan({{}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
+  fusion.addDetections(0, {seen(4, 0.1, MarbleSource::kCamera)});  // the frame of tick 0
+  fusion.addDetections(0, {seen(4, 0)});                           // its sweep
+  fusion.addDetections(1, {seen(4, 0)});
+  fusion.checkScan(1, arc, Pose2D{});
+  ASSERT_FALSE(fusion.confirmed().empty());
+  for (int f = 0; f < 5; ++f) fusion.checkFrame(kCamera, Pose2D{});
+  EXPECT_EQ(fusion.confirmed().size(), 1u);
+}
+
+TEST(CameraConfirmation, ACameraOnlyTrackIsACandidateUntilTheLidarSeesIt) {
+  MarbleFusion fusion;
+  // A far marble (or a cone fitted to a sliver): two camera sightings.
+  fusion.addDetections(0, {seen(9, 1, MarbleSource::kCamera)});
+  fusion.addDetections(1, {seen(9.2, 1, MarbleSource::kCamera)});
+  ASSERT_EQ(fusion.published().size(), 1u);
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kCandidate);
+  EXPECT_NEAR(fusion.tracks()[0].confidence, 0.3 * (1 - std::exp(-2.0 / 3.0)), 1e-12);
+  fusion.addDetections(2, {seen(9.1, 1.1)});
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kConfirmed);
+  EXPECT_NEAR(fusion.tracks()[0].confidence, 1 - std::exp(-1.0), 1e-12);
+}
+
+TEST(CameraConfirmation, OffEveryTrackIsAMarble) {
+  FusionConfig config;
+  config.camera_confirms = false;
+  MarbleFusion fusion(config);
+  const Scan arc = testing::makeScan({{}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
+  for (int t = 0; t < 2; ++t) {
+    fusion.addDetections(t, {seen(4, 0)});
+    fusion.checkScan(t, arc, Pose2D{});
+  }
+  for (int f = 0; f < 5; ++f) fusion.checkFrame(kCamera, Pose2D{});
+  ASSERT_EQ(fusion.confirmed().size(), 1u);
+  EXPECT_NEAR(fusion.confirmed()[0].confidence, 1 - std::exp(-2.0 / 3.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace marblebot::perception

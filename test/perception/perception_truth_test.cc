@@ -1,4 +1,5 @@
 // The ground truth that scores the perception evaluation (tools/eval/perception_truth.h).
+// The wall lines themselves: wall_truth_test.cc.
 #include "tools/eval/perception_truth.h"
 
 #include <gtest/gtest.h>
@@ -19,30 +20,6 @@ GridMap testGrid() {
       if (row == 0 || col == 0 || row == h - 1 || col == w - 1 || (col == 3 && row == 1))
         cells[row * w + col] = Cell::kOccupied;
   return GridMap(w, h, 0.5, Vec2(-1.0, -1.0), cells);
-}
-
-TEST(PerceptionTruth, WallLineNormalForm) {
-  const GridMap g = testGrid();
-  const Line x = wallLineNormalForm(g, {true, 1});  // x = −1 + 0.5 = −0.5
-  EXPECT_NEAR(x.r, 0.5, 1e-12);
-  EXPECT_NEAR(std::abs(x.alpha), M_PI, 1e-12);       // normal −x, r ≥ 0
-  const Line y = wallLineNormalForm(g, {false, 5});  // y = −1 + 2.5 = 1.5
-  EXPECT_NEAR(y.r, 1.5, 1e-12);
-  EXPECT_NEAR(y.alpha, 0.5 * M_PI, 1e-12);
-}
-
-TEST(PerceptionTruth, WallLineOfHit) {
-  const GridMap g = testGrid();
-  const auto v = wallLineOfHit(g, Vec2(-0.5, 0.2), 1e-3);
-  ASSERT_TRUE(v);
-  EXPECT_TRUE(v->vertical);
-  EXPECT_EQ(v->index, 1);
-  const auto h = wallLineOfHit(g, Vec2(0.3, 0.5 + 5e-4), 1e-3);
-  ASSERT_TRUE(h);
-  EXPECT_FALSE(h->vertical);
-  EXPECT_EQ(h->index, 3);
-  EXPECT_FALSE(wallLineOfHit(g, Vec2(0.3, 0.2), 1e-3));   // inside a cell
-  EXPECT_FALSE(wallLineOfHit(g, Vec2(-0.5, 0.5), 1e-3));  // a vertex: ambiguous
 }
 
 TEST(PerceptionTruth, MatchesWallWithinTolerances) {
@@ -95,18 +72,27 @@ TEST(PerceptionTruth, ClassifyHitsOnMarblesAndWalls) {
                                Vec2(-0.5, 0.2), Vec2(-0.5, -0.2),         // wall x = −0.5
                                Vec2(0.2, -0.5),                           // wall y = −0.5
                                Vec2(1.2, 0.1)};                           // nowhere
-  const HitTruth t = classifyHits(g, hits, marbles);
+  const WallTruth walls(g);
+  const HitTruth t = classifyHits(walls, hits, marbles);
   EXPECT_EQ(t.marble_beams.at(7), 2);
   ASSERT_EQ(t.wall_hits.size(), 2u);
-  EXPECT_EQ(t.wall_hits.at(WallLine{true, 1}).size(), 2u);
-  EXPECT_EQ(t.wall_hits.at(WallLine{false, 1}).size(), 1u);
+  // Two hits on the wall x = −0.5 (normal form r = 0.5, α = π), one on y = −0.5.
+  int on_x = 0, on_y = 0;
+  for (const auto& [id, wall_hits] : t.wall_hits) {
+    const Line& line = walls.walls()[static_cast<std::size_t>(id)].line;
+    EXPECT_NEAR(line.r, 0.5, 1e-9);
+    if (std::abs(std::cos(line.alpha)) > 0.99) on_x += static_cast<int>(wall_hits.size());
+    if (std::abs(std::sin(line.alpha)) > 0.99) on_y += static_cast<int>(wall_hits.size());
+  }
+  EXPECT_EQ(on_x, 2);
+  EXPECT_EQ(on_y, 1);
 }
 
 TEST(PerceptionTruth, AHitOnAMarbleAgainstAWallCountsForTheMarbleOnly) {
   const GridMap g = testGrid();
   // A marble touching the wall x = −0.5: the contact point lies on both.
   const std::vector<TruthMarble> marbles{{1, Vec2(-0.2, 0.1), 0.3}};
-  const HitTruth t = classifyHits(g, {Vec2(-0.5, 0.1)}, marbles);
+  const HitTruth t = classifyHits(WallTruth(g), {Vec2(-0.5, 0.1)}, marbles);
   EXPECT_EQ(t.marble_beams.at(1), 1);
   EXPECT_TRUE(t.wall_hits.empty());
 }

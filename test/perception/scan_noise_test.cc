@@ -92,6 +92,9 @@ TEST(ShippedConfig, EqualsTheCodeDefaults) {
   EXPECT_EQ(shipped.fusion.gate, code.fusion.gate);
   EXPECT_EQ(shipped.fusion.confirm_hits, code.fusion.confirm_hits);
   EXPECT_EQ(shipped.fusion.drop_misses, code.fusion.drop_misses);
+  EXPECT_EQ(shipped.fusion.camera_confirms, code.fusion.camera_confirms);
+  EXPECT_EQ(shipped.fusion.camera_refute, code.fusion.camera_refute);
+  EXPECT_EQ(shipped.fusion.candidate_confidence, code.fusion.candidate_confidence);
   EXPECT_EQ(shipped.map.resolution, code.map.resolution);
   EXPECT_EQ(shipped.map.width, code.map.width);
   EXPECT_EQ(shipped.map.height, code.map.height);

@@ -44,9 +44,10 @@ struct Options {
   bool json = false;
   bool diagnose = false;  // why each miss and false positive happened (stderr)
   int drive_steps = 900;
+  int fusion_steps = 300;  // ticks of the drive that scores fusion
   // Which parts to score (a subset saves time when tuning one detector): lines, lidar,
-  // camera, pairs, map.
-  std::set<std::string> parts{"lines", "lidar", "camera", "pairs", "map"};
+  // camera, pairs, map, fusion.
+  std::set<std::string> parts{"lines", "lidar", "camera", "pairs", "map", "fusion"};
   bool scores(const std::string& part) const { return parts.count(part) > 0; }
 };
 
@@ -62,7 +63,11 @@ struct Counts {
   std::vector<double> cam_range_error;  // |D − D_true| / D_true, matched visible marbles
   long pairs = 0, pairs_separated = 0;
   long map_inter = 0, map_union = 0, map_free_inter = 0, map_free_union = 0;
-  std::vector<double> sigma_estimate;  // m, per sweep
+  std::vector<double> sigma_estimate;                      // m, per sweep
+  long fusion_confirmed = 0, fusion_confirmed_real = 0;    // tracks, judged once each
+  long fusion_candidates = 0, fusion_candidates_real = 0;  // lidar-only, published unconfirmed
+  long fusion_seen = 0, fusion_seen_found = 0, fusion_seen_confirmed = 0;
+  long fusion_lidar_only = 0, fusion_lidar_only_found = 0;  // seen by the lidar, never the camera
 
   Counts& operator+=(const Counts& o) {
     for (const auto& [name, c] : o.lines) lines[name] += c;
@@ -86,7 +91,16 @@ struct Counts {
                         {&map_inter, o.map_inter},
                         {&map_union, o.map_union},
                         {&map_free_inter, o.map_free_inter},
-                        {&map_free_union, o.map_free_union}})
+                        {&map_free_union, o.map_free_union},
+                        {&fusion_confirmed, o.fusion_confirmed},
+                        {&fusion_confirmed_real, o.fusion_confirmed_real},
+                        {&fusion_candidates, o.fusion_candidates},
+                        {&fusion_candidates_real, o.fusion_candidates_real},
+                        {&fusion_seen, o.fusion_seen},
+                        {&fusion_seen_found, o.fusion_seen_found},
+                        {&fusion_seen_confirmed, o.fusion_seen_confirmed},
+                        {&fusion_lidar_only, o.fusion_lidar_only},
+                        {&fusion_lidar_only_found, o.fusion_lidar_only_found}})
       *a += b;
     for (auto [a, b] : {std::pair{&lidar_error, &o.lidar_error},
                         {&cam_range_error, &o.cam_range_error},
@@ -105,7 +119,7 @@ double quantile(std::vector<double> v, double q) {
 
 // Lines of both algorithms on the marble-free segments the node uses, with the σ the node
 // estimated for this sweep.
-void scoreLinesAt(const World& world, const Pipeline& pipeline, const PoseData& data,
+void scoreLinesAt(const WallTruth& truth, const Pipeline& pipeline, const PoseData& data,
                   const Pose2D& pose, const ScanResult& result, bool diagnose, Counts* counts) {
   std::vector<bool> on_marble(data.scan.ranges.size(), false);
   for (const auto& m : result.marbles)
@@ -120,8 +134,8 @@ void scoreLinesAt(const World& world, const Pipeline& pipeline, const PoseData& 
   for (const auto& [wall, hits] : data.hits.wall_hits) {
     std::vector<Vec2> robot_hits;
     for (const Vec2& h : hits) robot_hits.push_back(toParent(to_robot, h));
-    walls.push_back(
-        wallView(transformLine(wallLineNormalForm(world.grid, wall), to_robot), robot_hits));
+    walls.push_back(wallView(
+        transformLine(truth.walls()[static_cast<std::size_t>(wall)].line, to_robot), robot_hits));
   }
   for (LineAlgorithm algorithm : {LineAlgorithm::kIncremental, LineAlgorithm::kSplitAndMerge}) {
     const auto lines = pipeline.extractLines(segments, algorithm, result.noise_sigma);
@@ -173,7 +187,7 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
       counts->lidar_glimpses_found += found;
     }
     if (v != Visibility::kVisible) continue;
-    const bool at_wall = free.clearance(m.position) < m.radius + 0.03;
+    const bool at_wall = free.clearance(m.position) < free.wallBand(m.radius).hi + 0.01;
     ++counts->lidar_visible;
     counts->lidar_wall_visible += at_wall;
     if (found) {
@@ -370,10 +384,119 @@ void scoreMap(const World& world, const FreeSpace& free, PipelineConfig config, 
   if (!picture.empty()) cv::imwrite(picture, img);
 }
 
+// Fusion over a drive: which places MARBLES would send the mission to. A scripted drive
+// (straight steps of 0.1 m, turning towards open space, never into a marble) among the
+// world's marbles from a random pose; per tick the frame, then the scan (the node's
+// order). Each published track is judged once as a candidate and once when confirmed: real
+// when a true marble lies within kFusionGate of it then. A marble is *seen* when the lidar
+// (≥ 5 beams within 8 m) or the camera (≥ 20 px within 10 m) had it in view on ≥ 2 ticks;
+// found when a published track lay within the gate of it on some tick.
+constexpr double kFusionGate = 0.5;  // m, the marble radius
+
+void scoreFusion(const World& world, const FreeSpace& free, const WallTruth& walls,
+                 const PipelineConfig& config, double noise, std::mt19937_64& rng, int steps,
+                 std::uint64_t noise_seed, bool diagnose, Counts* counts) {
+  auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
+  const auto start = free.sample(rng, 0.6, 1e9);
+  if (!start) return;
+  Pose2D pose{start->x(), start->y(), wrapAngle(2 * M_PI * u(rng))};
+  const auto marbles = placeMarbles(world, free, rng, pose, 4);
+  const sim::Scene scene = sceneOf(world, marbles);
+  sim::LidarConfig lidar;
+  lidar.noise_sigma = noise;
+  const sim::CameraConfig camera;
+  Pipeline pipeline(config);
+  std::map<int, int> lidar_ticks, camera_ticks;  // marble id → ticks in view
+  std::set<int> found_any, found_confirmed, judged_candidate, judged_confirmed;
+  auto nearest = [&](const Vec2& p) {
+    int best = -1;
+    double best_d = kFusionGate;
+    for (const auto& m : marbles)
+      if ((m.position - p).norm() < best_d) best = m.id, best_d = (m.position - p).norm();
+    return best;
+  };
+  auto blocked = [&](const Vec2& p) {
+    if (free.clearance(p) <= 0.35) return true;
+    for (const auto& m : marbles)
+      if ((m.position - p).norm() < m.radius + 0.45) return true;
+    return false;
+  };
+  for (int step = 0; step < steps; ++step) {
+    const PoseData data = renderPose(world, walls, marbles, pose, lidar, camera,
+                                     noise_seed * 7919 + static_cast<std::uint64_t>(step), true);
+    pipeline.processFrame(step, toFrame(camera, data.image), pose);
+    pipeline.processScan(step, data.scan, pose);
+    const Vec2 cam = toParent(pose, Vec2(camera.mount_x, 0.0));
+    for (const auto& m : marbles) {
+      const auto beams = data.hits.marble_beams.find(m.id);
+      const int n = beams == data.hits.marble_beams.end() ? 0 : beams->second;
+      if (lidarVisibility(n, (m.position - pose.position()).norm()) == Visibility::kVisible)
+        ++lidar_ticks[m.id];
+      const auto px = data.marble_pixels.find(m.id);
+      const double dist = std::hypot((m.position - cam).norm(), m.radius - camera.mount_height);
+      if (cameraVisibility(px == data.marble_pixels.end() ? 0 : px->second, dist) ==
+          Visibility::kVisible)
+        ++camera_ticks[m.id];
+    }
+    for (const MarbleTrack& t : pipeline.fusion().published()) {
+      const int truth = nearest(t.position);
+      const bool confirmed = pipeline.fusion().status(t) == TrackStatus::kConfirmed;
+      if (truth >= 0) (confirmed ? found_confirmed : found_any).insert(truth);
+      if (truth >= 0 && confirmed) found_any.insert(truth);
+      if (!confirmed && judged_candidate.insert(t.id).second) {
+        ++counts->fusion_candidates;
+        counts->fusion_candidates_real += truth >= 0;
+      }
+      if (confirmed && judged_confirmed.insert(t.id).second) {
+        ++counts->fusion_confirmed;
+        counts->fusion_confirmed_real += truth >= 0;
+        if (diagnose && truth < 0) {
+          double gap = INFINITY;
+          for (const auto& m : marbles) gap = std::min(gap, (m.position - t.position).norm());
+          std::cerr << "fusion: false confirmed track " << t.id << " at " << t.position.x() << " "
+                    << t.position.y() << ": " << (t.position - pose.position()).norm()
+                    << " m from the robot, lidar " << t.lidar_hits << " camera " << t.camera_hits
+                    << ", nearest marble " << gap << " m\n";
+        }
+      }
+    }
+    // The next pose: ahead, or towards the most open direction when the way closes.
+    auto open = [&](double heading) {
+      return sim::castRay(scene, pose.position(), Vec2(std::cos(heading), std::sin(heading)), 0.4,
+                          10.0);
+    };
+    if (open(pose.theta) < 1.2 || u(rng) < 0.02) {
+      double best = pose.theta, best_open = 0;
+      for (int k = 0; k < 24; ++k) {
+        const double h = pose.theta + (k - 12) * M_PI / 12 + 0.1 * u(rng);
+        const double o = open(h) * (0.6 + 0.4 * u(rng));
+        if (o > best_open) best = h, best_open = o;
+      }
+      pose.theta = wrapAngle(best);
+    }
+    const Vec2 next = pose.position() + 0.1 * Vec2(std::cos(pose.theta), std::sin(pose.theta));
+    if (blocked(next))
+      pose.theta = wrapAngle(pose.theta + M_PI / 2);
+    else
+      pose.x = next.x(), pose.y = next.y();
+  }
+  for (const auto& m : marbles) {
+    const bool by_lidar = lidar_ticks[m.id] >= 2, by_camera = camera_ticks[m.id] >= 2;
+    if (!by_lidar && !by_camera) continue;
+    ++counts->fusion_seen;
+    counts->fusion_seen_found += found_any.count(m.id) > 0;
+    counts->fusion_seen_confirmed += found_confirmed.count(m.id) > 0;
+    if (by_lidar && camera_ticks[m.id] == 0) {
+      ++counts->fusion_lidar_only;
+      counts->fusion_lidar_only_found += found_any.count(m.id) > 0;
+    }
+  }
+}
+
 // One seed at one σ.
-Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2>& corners,
-               const PipelineConfig& config, const Options& o, std::uint64_t seed, double noise,
-               bool pictures) {
+Counts runSeed(const World& world, const FreeSpace& free, const WallTruth& walls,
+               const std::vector<Vec2>& corners, const PipelineConfig& config, const Options& o,
+               std::uint64_t seed, double noise, bool pictures) {
   Counts counts;
   std::mt19937_64 rng(seed);
   auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
@@ -386,12 +509,12 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
     if (!p) throw std::runtime_error("no free space in the world");
     const Pose2D pose{p->x(), p->y(), wrapAngle(2 * M_PI * u(rng))};
     const auto marbles = placeMarbles(world, free, rng, pose, 4);
-    const PoseData data =
-        renderPose(world, marbles, pose, lidar, camera, seed * 1000003 + i, o.scores("camera"));
+    const PoseData data = renderPose(world, walls, marbles, pose, lidar, camera, seed * 1000003 + i,
+                                     o.scores("camera"));
     Pipeline pipeline(config);  // fresh: each pose is scored alone
     const ScanResult result = pipeline.processScan(0, data.scan, pose);
     counts.sigma_estimate.push_back(result.noise_sigma);
-    if (o.scores("lines")) scoreLinesAt(world, pipeline, data, pose, result, o.diagnose, &counts);
+    if (o.scores("lines")) scoreLinesAt(walls, pipeline, data, pose, result, o.diagnose, &counts);
     if (o.scores("lidar"))
       scoreLidarAt(world, free, marbles, data, pose, result, corners, config.lidar, o.diagnose,
                    &counts);
@@ -415,6 +538,10 @@ Counts runSeed(const World& world, const FreeSpace& free, const std::vector<Vec2
   if (o.scores("map"))
     scoreMap(world, free, config, noise, drive_rng, o.drive_steps, &counts,
              pictures ? o.out_dir + "/map_sigma" + sigma_mm + ".png" : "");
+  std::mt19937_64 fusion_rng(seed + 13);
+  if (o.scores("fusion"))
+    scoreFusion(world, free, walls, config, noise, fusion_rng, o.fusion_steps, seed, o.diagnose,
+                &counts);
   return counts;
 }
 
@@ -476,6 +603,21 @@ std::vector<Metric> metrics(const Counts& c, double noise) {
       {"map IoU occupied (visited)", ratio(c.map_inter, c.map_union), "ratio", Better::kHigher});
   rows.push_back({"map IoU free (visited)", ratio(c.map_free_inter, c.map_free_union), "ratio",
                   Better::kHigher});
+  rows.push_back({"fusion marbles seen (drive)", double(c.fusion_seen), "count", Better::kNone});
+  rows.push_back({"fusion recall (published)", ratio(c.fusion_seen_found, c.fusion_seen), "ratio",
+                  Better::kHigher});
+  rows.push_back({"fusion recall (confirmed)", ratio(c.fusion_seen_confirmed, c.fusion_seen),
+                  "ratio", Better::kHigher});
+  rows.push_back(
+      {"fusion lidar-only marbles seen", double(c.fusion_lidar_only), "count", Better::kNone});
+  rows.push_back({"fusion lidar-only recall (published)",
+                  ratio(c.fusion_lidar_only_found, c.fusion_lidar_only), "ratio", Better::kHigher});
+  rows.push_back({"fusion confirmed tracks", double(c.fusion_confirmed), "count", Better::kNone});
+  rows.push_back({"fusion confirmed precision", ratio(c.fusion_confirmed_real, c.fusion_confirmed),
+                  "ratio", Better::kHigher});
+  rows.push_back({"fusion candidate tracks", double(c.fusion_candidates), "count", Better::kNone});
+  rows.push_back({"fusion candidate precision",
+                  ratio(c.fusion_candidates_real, c.fusion_candidates), "ratio", Better::kNone});
   return rows;
 }
 
@@ -524,9 +666,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "output folder for CSV and PNGs");
   app.add_option("--drive-steps", o.drive_steps, "scans of the scripted drive for the map");
   app.add_option("--parts", o.parts,
-                 "parts to score, comma-separated (default all): lines, lidar, camera, pairs, map")
+                 "parts to score, comma-separated (default all): lines, lidar, camera, pairs, map, "
+                 "fusion")
       ->delimiter(',')
-      ->check(CLI::IsMember({"lines", "lidar", "camera", "pairs", "map"}));
+      ->check(CLI::IsMember({"lines", "lidar", "camera", "pairs", "map", "fusion"}));
+  app.add_option("--fusion-steps", o.fusion_steps, "ticks of the drive that scores fusion");
   app.add_flag("--json", o.json, "print one JSON object per metric (with its unit)");
   app.add_flag("--diagnose", o.diagnose,
                "log every missed marble / false detection / false line to stderr");
@@ -534,6 +678,7 @@ int main(int argc, char** argv) {
     const std::vector<std::uint64_t> seeds = parseSeeds(o.seeds);
     const World world = loadWorld(o.world);
     const FreeSpace free(world);
+    const WallTruth walls(world.grid);
     const std::vector<Vec2> corners = wallCorners(world.grid);
     // The detectors never see the true σ: the shipped configuration, as the node loads it.
     const PipelineConfig config = loadPipelineConfig(o.config);
@@ -549,7 +694,7 @@ int main(int argc, char** argv) {
       std::vector<std::vector<Metric>> per_seed;
       for (std::uint64_t seed : seeds) {
         const bool pictures = seed == seeds.front();
-        const Counts c = runSeed(world, free, corners, config, o, seed, noise, pictures);
+        const Counts c = runSeed(world, free, walls, corners, config, o, seed, noise, pictures);
         per_seed.push_back(metrics(c, noise));
         for (const Metric& m : per_seed.back())
           csv << noise << ',' << seed << ',' << m.name << ',' << m.value << ',' << m.unit << '\n';

@@ -1,40 +1,9 @@
 #include "tools/eval/perception_scene.h"
 
-#include "common/clearance.h"
 #include "common/rng.h"
 #include "sim/marble_spawn.h"
 
 namespace marblebot::perception::eval {
-
-FreeSpace::FreeSpace(const World& world) : world_(world), clearance_(clearanceMetres(world.grid)) {
-  for (int row = 0; row < world.grid.height(); ++row)
-    for (int col = 0; col < world.grid.width(); ++col)
-      if (world.grid.at(Pixel{col, row}) == Cell::kFree) cells_.push_back({col, row});
-}
-
-double FreeSpace::clearance(const Vec2& p) const { return clearanceAt(clearance_, world_.grid, p); }
-
-std::optional<Vec2> FreeSpace::sample(std::mt19937_64& rng, double lo, double hi, const Vec2* near,
-                                      double near_radius) const {
-  auto u = [](std::mt19937_64& r) { return uniform01(r); };  // common/rng.h: same draws everywhere
-  for (int attempt = 0; attempt < 20000; ++attempt) {
-    Vec2 p = Vec2::Zero();
-    if (near) {
-      const double r = near_radius * std::sqrt(u(rng)), a = 2 * M_PI * u(rng);
-      p = *near + r * Vec2(std::cos(a), std::sin(a));
-    } else {
-      const Pixel c = cells_[static_cast<std::size_t>(u(rng) * cells_.size()) % cells_.size()];
-      // Sequenced draws: function arguments are evaluated in an unspecified order.
-      const double dx = u(rng) - 0.5;
-      const double dy = u(rng) - 0.5;
-      p = world_.grid.pixelCentre(c) + world_.grid.resolution() * Vec2(dx, dy);
-    }
-    if (!world_.grid.isFree(p)) continue;
-    const double c = clearance(p);
-    if (c >= lo && c <= hi) return p;
-  }
-  return std::nullopt;
-}
 
 std::vector<sim::SceneMarble> placeMarbles(const World& world, const FreeSpace& free,
                                            std::mt19937_64& rng, const Pose2D& robot,
@@ -53,10 +22,11 @@ std::vector<sim::SceneMarble> placeMarbles(const World& world, const FreeSpace& 
     return true;
   };
   const Vec2 centre = robot.position();
+  const ClearanceBand wall = free.wallBand(r);
   for (int k = 0, tries = 0; k < extra_near && tries < 200; ++tries) {
     const bool at_wall = k % 2 == 1;
-    auto p =
-        free.sample(rng, at_wall ? r + 1e-3 : r + 0.05, at_wall ? r + 0.02 : 1e9, &centre, 8.0);
+    const ClearanceBand band = at_wall ? wall : ClearanceBand{r + 0.05, 1e9};
+    auto p = free.sample(rng, band.lo, band.hi, &centre, 8.0);
     if (p && fits(*p)) {
       marbles.push_back({static_cast<int>(marbles.size()), *p, r});
       ++k;
@@ -88,9 +58,10 @@ CameraFrame toFrame(const sim::CameraConfig& c, const sim::RgbImage& image) {
   return f;
 }
 
-PoseData renderPose(const World& world, const std::vector<sim::SceneMarble>& marbles,
-                    const Pose2D& pose, const sim::LidarConfig& lidar,
-                    const sim::CameraConfig& camera, std::uint64_t noise_seed, bool render_camera) {
+PoseData renderPose(const World& world, const WallTruth& walls,
+                    const std::vector<sim::SceneMarble>& marbles, const Pose2D& pose,
+                    const sim::LidarConfig& lidar, const sim::CameraConfig& camera,
+                    std::uint64_t noise_seed, bool render_camera) {
   PoseData d;
   const sim::Scene scene = sceneOf(world, marbles);
   std::mt19937_64 noise_rng(noise_seed);
@@ -114,7 +85,7 @@ PoseData renderPose(const World& world, const std::vector<sim::SceneMarble>& mar
     const double dz = lidar.mount_height - m.radius;
     truth.push_back({m.id, m.position, std::sqrt(std::max(0.0, m.radius * m.radius - dz * dz))});
   }
-  d.hits = classifyHits(world.grid, hits, truth);
+  d.hits = classifyHits(walls, hits, truth);
   if (!render_camera) return d;
 
   sim::CameraTruth camera_truth;

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-#include <optional>
 #include <random>
 #include <vector>
 
@@ -14,25 +13,10 @@
 #include "sim/camera.h"
 #include "sim/lidar.h"
 #include "sim/scene.h"
+#include "tools/eval/free_space.h"
 #include "tools/eval/perception_truth.h"
 
 namespace marblebot::perception::eval {
-
-// Free-space sampling on the world grid, with the clearance (m) a point needs.
-class FreeSpace {
- public:
-  explicit FreeSpace(const World& world);
-  double clearance(const Vec2& p) const;
-  // A uniform point of free space (or within near_radius of *near) with clearance in
-  // [lo, hi]; nullopt after a bounded number of tries.
-  std::optional<Vec2> sample(std::mt19937_64& rng, double lo, double hi, const Vec2* near = nullptr,
-                             double near_radius = 0.0) const;
-
- private:
-  const World& world_;
-  cv::Mat clearance_;
-  std::vector<Pixel> cells_;
-};
 
 // The world's marbles placed by the simulator's spawner (kept clear of `robot` instead of
 // the world's start), then `extra_near` more within 8 m of the robot, half of them
@@ -52,9 +36,9 @@ struct PoseData {
   sim::RgbImage image;
   std::map<int, int> marble_pixels;  // marble id → pixels of it in the frame
 };
-PoseData renderPose(const World& world, const std::vector<sim::SceneMarble>& marbles,
-                    const Pose2D& pose, const sim::LidarConfig& lidar,
-                    const sim::CameraConfig& camera, std::uint64_t noise_seed,
-                    bool render_camera = true);
+PoseData renderPose(const World& world, const WallTruth& walls,
+                    const std::vector<sim::SceneMarble>& marbles, const Pose2D& pose,
+                    const sim::LidarConfig& lidar, const sim::CameraConfig& camera,
+                    std::uint64_t noise_seed, bool render_camera = true);
 
 }  // namespace marblebot::perception::eval

@@ -2,6 +2,7 @@
 # truth (pure, unit-tested in test/perception), scenes rendered by the simulator's sensors.
 marblebot_library(marblebot_perception_scoring
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/perception_truth.cc ${CMAKE_CURRENT_LIST_DIR}/perception_scoring.cc
+          ${CMAKE_CURRENT_LIST_DIR}/free_space.cc ${CMAKE_CURRENT_LIST_DIR}/wall_truth.cc
   DEPS marblebot_perception)
 if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors)
   marblebot_executable(marblebot-perception-eval

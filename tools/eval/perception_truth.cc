@@ -4,28 +4,6 @@
 
 namespace marblebot::perception::eval {
 
-Line wallLineNormalForm(const GridMap& grid, const WallLine& wall) {
-  Line line;
-  const double value = wall.vertical ? grid.origin().x() + wall.index * grid.resolution()
-                                     : grid.origin().y() + wall.index * grid.resolution();
-  line.r = value;
-  line.alpha = wall.vertical ? 0.0 : 0.5 * M_PI;
-  normalise(&line.r, &line.alpha);
-  return line;
-}
-
-std::optional<WallLine> wallLineOfHit(const GridMap& grid, const Vec2& hit, double tolerance) {
-  const Vec2 rel = (hit - grid.origin()) / grid.resolution();
-  const double kx = std::round(rel.x()), ky = std::round(rel.y());
-  const double dx = std::abs(rel.x() - kx) * grid.resolution();
-  const double dy = std::abs(rel.y() - ky) * grid.resolution();
-  if (std::min(dx, dy) > tolerance) return std::nullopt;
-  // On a vertex both are small: the face is the one whose far side is occupied.
-  if (dx <= tolerance && dy <= tolerance) return std::nullopt;
-  if (dx < dy) return WallLine{true, static_cast<long>(kx)};
-  return WallLine{false, static_cast<long>(ky)};
-}
-
 bool matchesWall(const Line& line, const Line& wall, double max_dr, double max_dalpha) {
   const double dr = std::abs(line.r - wall.r);
   const double da = std::abs(angleDiff(line.alpha, wall.alpha));
@@ -56,7 +34,7 @@ std::vector<Vec2> wallCorners(const GridMap& grid) {
   return corners;
 }
 
-HitTruth classifyHits(const GridMap& grid, const std::vector<Vec2>& hits,
+HitTruth classifyHits(const WallTruth& walls, const std::vector<Vec2>& hits,
                       const std::vector<TruthMarble>& marbles, double marble_tolerance) {
   HitTruth truth;
   for (const Vec2& hit : hits) {
@@ -68,7 +46,7 @@ HitTruth classifyHits(const GridMap& grid, const std::vector<Vec2>& hits,
       }
     }
     if (on_marble) continue;
-    if (auto wall = wallLineOfHit(grid, hit, 1e-3)) truth.wall_hits[*wall].push_back(hit);
+    if (auto wall = walls.wallOfHit(hit, 1e-3)) truth.wall_hits[*wall].push_back(hit);
   }
   return truth;
 }
