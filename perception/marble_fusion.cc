@@ -16,6 +16,9 @@ void MarbleFusion::addDetections(std::int64_t tick,
                                  const std::vector<MarbleDetection>& detections) {
   std::vector<bool> taken(tracks_.size(), false);
   for (const MarbleDetection& d : detections) {
+    if (config_.camera_confirms && d.source == MarbleSource::kCamera &&
+        d.range > config_.camera_confirm_range)
+      continue;
     std::size_t best = tracks_.size();
     double best_dist = config_.gate;
     for (std::size_t i = 0; i < tracks_.size(); ++i) {

@@ -30,6 +30,7 @@ struct MarbleDetection {
   Vec2 world;
   MarbleSource source = MarbleSource::kLidar;
   double radius = 0.5;  // m, estimated sphere radius
+  double range = 0.0;   // m from the sensor (0: not known)
 };
 
 struct MarbleTrack {
@@ -65,6 +66,9 @@ struct FusionConfig {
   double camera_check_min_range = 1.0;  // m, closer the marble overfills the frame
   double candidate_confidence = 0.3;    // a candidate's confidence is this × a confirmed one's
   double hidden_margin = 0.3;           // m, a beam this much short of the marble hides it
+  // m: a camera sighting farther than this is left out (its range error, 5 % of the distance,
+  // nears the gate, so it could confirm a lidar arc beside the marble it saw).
+  double camera_confirm_range = 8.0;
 };
 
 // What the camera of one frame could see: its mount and half the horizontal field of view.

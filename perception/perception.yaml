@@ -19,7 +19,7 @@ fusion:
   gate: 0.8                       # m, association distance
   confirm_hits: 2                 # sightings before a marble is published in MARBLES
   drop_misses: 4                  # lidar look-throughs that remove a marble
-  camera_confirms: true           # a lidar-only marble is a candidate until the camera sees it
+  camera_confirms: true           # a marble is a candidate (source LIDAR or CAMERA) until both sensors saw it
   camera_refute: 2                # frames that should have seen a candidate and did not: refuted
   candidate_confidence: 0.3       # a candidate's confidence, relative to a confirmed marble's
 map:

@@ -132,7 +132,8 @@ std::vector<CameraMarble> Pipeline::processFrame(std::int64_t tick, const Camera
   std::vector<CameraMarble> marbles = camera_.detect(frame, robot);
   std::vector<MarbleDetection> detections;
   for (const CameraMarble& m : marbles) {
-    detections.push_back({m.world, MarbleSource::kCamera, config_.camera.sphere_radius});
+    detections.push_back(
+        {m.world, MarbleSource::kCamera, config_.camera.sphere_radius, m.distance});
   }
   fusion_.addDetections(tick, detections);
   // What this frame could see: the narrower half of its width either side of the axis.

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
     std::int64_t fused_tick = -1, camera_tick = -1;
     std::set<int> fused_ids;
     int fused_count = 0;
+    int fused_source = -1;  // of the last list's marble: seen by both sensors, SOURCE_FUSED
     std::int64_t dropped = 0;
     std::map<std::string, std::int64_t> drop_kinds;
     node.subscribe<line_list_t>("LINES", [&](const line_list_t& m) {
@@ -152,6 +153,7 @@ int main(int argc, char** argv) {
       fused_tick = std::max(fused_tick, m.tick);
       for (const auto& mm : m.marbles) fused_ids.insert(mm.id);
       fused_count = m.nmarbles;
+      if (m.nmarbles == 1) fused_source = m.marbles[0].source;
     });
     node.subscribe<heartbeat_t>("HEARTBEAT", [&](const heartbeat_t& h) {
       if (h.node != "marblebot-perception") return;
@@ -233,6 +235,11 @@ int main(int argc, char** argv) {
     report("live");
     bool ok = scansAnswered(next) && camera_bad == 0 && fused_ids.size() == 1 && fused_count == 1 &&
               fused_tick >= next;
+    if (fused_source != marble_t::SOURCE_FUSED) {
+      std::cerr << "perception_probe: MARBLES source " << fused_source
+                << ", expected SOURCE_FUSED (lidar and camera both see the marble)\n";
+      ok = false;
+    }
     for (std::int64_t t = 0; t < ticks; ++t) ok &= camera_good.count(t) == 1;
     // Each kind counted as that kind, at most once per round sent; nothing else dropped but
     // re-sent ticks; the kinds add up to the total.

@@ -196,6 +196,20 @@ TEST(CameraConfirmation, ACameraOnlyTrackIsACandidateUntilTheLidarSeesIt) {
   EXPECT_NEAR(fusion.tracks()[0].confidence, 1 - std::exp(-1.0), 1e-12);
 }
 
+TEST(CameraConfirmation, AFarCameraSightingConfirmsNothing) {
+  // A lidar arc at 9 m; the camera sees a marble 0.7 m from it at 9.5 m (its range error
+  // there is about 0.5 m): left out, the arc stays a candidate.
+  MarbleFusion fusion;
+  fusion.addDetections(0, {seen(9, 0)});
+  fusion.addDetections(1, {seen(9, 0)});
+  fusion.addDetections(2, {{Vec2(9.5, 0.4), MarbleSource::kCamera, 0.5, 9.5}});
+  ASSERT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_EQ(fusion.tracks()[0].camera_hits, 0);
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kCandidate);
+  fusion.addDetections(3, {{Vec2(9.1, 0.1), MarbleSource::kCamera, 0.5, 7.5}});  // nearer
+  EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kConfirmed);
+}
+
 TEST(CameraConfirmation, OffEveryTrackIsAMarble) {
   FusionConfig config;
   config.camera_confirms = false;

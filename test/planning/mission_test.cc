@@ -166,6 +166,57 @@ TEST_F(SmallWorld, DivertsToASeenMarbleCollectsItAndResumes) {
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u) << "the search went on after the marble";
 }
 
+TEST_F(SmallWorld, ACandidateIsApproachedButDrivenIntoOnlyOnceConfirmed) {
+  // MARBLES carries marble 7 as a candidate (one sensor) until the robot is within 3 m of
+  // it, then as confirmed (both sensors): no KIND_MARBLE goal before, and it is collected.
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 marble(-2.0, -3.0);
+  bool collected = false, confirmed = false;
+  int marble_goals_unconfirmed = 0, marble_goals = 0, approaching = 0;
+  const Trace run =
+      drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D& p) {
+        if (collected) return;
+        const double d = (Vec2(p.x, p.y) - marble).norm();
+        if (d < 0.8) {
+          collected = true;
+          mission.onCollected(marble, 1);
+          return;
+        }
+        confirmed |= d < 3.0;
+        if (utime >= 10 * kTick) mission.onMarbles(utime, {{7, marble, confirmed}});
+      });
+  bool was_confirmed = false;
+  for (const MissionStep& s : run.steps) {
+    was_confirmed |= anyLine(s.log, "marble 7 confirmed");  // before this step's goal
+    const bool marble_goal = s.goal.kind == GoalKind::kMarble;
+    approaching += s.status.state == "collecting";
+    marble_goals += marble_goal;
+    if (marble_goal && !was_confirmed) ++marble_goals_unconfirmed;
+  }
+  EXPECT_TRUE(anyLine(run.log, "marble 7 seen at (-2.00, -3.00) (a candidate)"));
+  EXPECT_TRUE(anyLine(run.log, "marble 7 confirmed"));
+  EXPECT_GT(approaching, 10) << "the mission heads for a candidate";
+  EXPECT_EQ(marble_goals_unconfirmed, 0) << "no KIND_MARBLE goal for a candidate";
+  EXPECT_GT(marble_goals, 0);
+  EXPECT_TRUE(collected);
+}
+
+TEST_F(SmallWorld, ACandidateThatLeavesMarblesIsForgottenAndTheSearchGoesOn) {
+  // A lidar arc refuted by the camera: perception stops publishing it; the mission forgets it
+  // after marble_forget and searches every room.
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 phantom(-2.0, -3.0);
+  const Trace run =
+      drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D&) {
+        if (utime >= 10 * kTick && utime < 30 * kTick)
+          mission.onMarbles(utime, {{9, phantom, false}});
+      });
+  EXPECT_TRUE(anyLine(run.log, "marble 9 at (-2.00, -3.00) left MARBLES: forgotten"));
+  for (const MissionStep& s : run.steps) EXPECT_NE(s.goal.kind, GoalKind::kMarble);
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
+}
+
 TEST_F(SmallWorld, EndsWhenTheSimulatorReportsNoneRemaining) {
   Mission mission(rooms, *planner, MissionConfig{});
   mission.step(0, world.robot_start);
