@@ -4,6 +4,7 @@
 # data-file lookup, without OpenCV (marblebot_control builds on it alone).
 marblebot_library(marblebot_core
   SOURCES geometry.cc grid_map.cc yaml_fields.cc config_file.cc log.cc cli.cc data_path.cc
+          progress.cc plot.cc
   DEPS PkgConfig::EIGEN3 PkgConfig::YAMLCPP CLI11::CLI11)
 
 # marblebot_common: worlds (images through OpenCV), clearance and wall distances, pictures.

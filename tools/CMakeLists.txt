@@ -42,3 +42,8 @@ list(SORT marblebot_tool_parts)
 foreach(part ${marblebot_tool_parts})
   include(${part})
 endforeach()
+
+# common/progress.h for the shell experiments and benchmarks (one call per trial).
+marblebot_executable(marblebot-progress
+  SOURCES progress.cc
+  DEPS marblebot_core CLI11::CLI11)

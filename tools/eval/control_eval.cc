@@ -21,6 +21,7 @@
 #include "common/cli.h"
 #include "common/input_error.h"
 #include "common/log.h"
+#include "common/progress.h"
 #include "common/world.h"
 #include "common/world_picture.h"
 #include "control/control_config.h"
@@ -305,6 +306,8 @@ int main(int argc, char** argv) {
     }
     mb::logInfo(world.name, ": ", scenarios.size(), " runs");
 
+    mb::Progress progress =
+        mb::Progress::onStderr("control-eval", trace.empty() ? long(scenarios.size()) : 1L, "runs");
     std::vector<RunResult> results;
     std::map<std::string, Summary> by_kind;
     Summary all;
@@ -319,7 +322,9 @@ int main(int argc, char** argv) {
       by_kind[s.kind].add(results.back());
       all.add(results.back());
       const RunResult& r = results.back();
+      progress.step();
       if (!runSucceeded(r)) {
+        progress.interrupt();  // the log line below, not in the middle of the bar
         mb::logInfo(s.kind, " ", s.index, ": ", r.reached ? "reached" : "NOT reached",
                     r.claimed && !r.reached ? " (the controller claimed arrival)" : "", ", ",
                     r.collisions, " collisions, from (", fixed(s.start.x, 2), ", ",
@@ -327,6 +332,7 @@ int main(int argc, char** argv) {
                     fixed(s.waypoints.back().y(), 2), ")");
       }
     }
+    progress.finish();
     if (json) {
       auto metric = [](const std::string& name, double value, const std::string& unit) {
         std::cout << nlohmann::json{{"metric", name}, {"value", value}, {"unit", unit}}.dump()

@@ -21,6 +21,7 @@
 
 #include "common/cli.h"
 #include "common/input_error.h"
+#include "common/progress.h"
 #include "common/rng.h"
 #include "common/world.h"
 #include "perception/pipeline.h"
@@ -543,6 +544,8 @@ int main(int argc, char** argv) {
     std::cout << "world " << world.name << ", config " << o.config << ", " << o.poses
               << " poses per seed, seeds " << o.seeds << " (pooled | worst seed)\n";
     std::vector<Column> columns;
+    Progress progress =
+        Progress::onStderr("perception-eval", long(o.noises.size() * seeds.size()), "seed runs");
     for (double noise : o.noises) {
       Counts pooled;
       Column col{noise, {}, {}, {}};
@@ -554,6 +557,7 @@ int main(int argc, char** argv) {
         for (const Metric& m : per_seed.back())
           csv << noise << ',' << seed << ',' << m.name << ',' << m.value << ',' << m.unit << '\n';
         pooled += c;
+        progress.step();
       }
       col.pooled = metrics(pooled, noise);
       for (std::size_t r = 0; r < col.pooled.size(); ++r) {
@@ -577,6 +581,7 @@ int main(int argc, char** argv) {
       }
       columns.push_back(std::move(col));
     }
+    progress.finish();
     std::cout << std::left << std::setw(36) << "metric" << std::setw(7) << "unit";
     for (const Column& c : columns)
       std::cout << std::setw(24) << ("sigma=" + std::to_string(c.noise).substr(0, 4));
@@ -592,6 +597,9 @@ int main(int argc, char** argv) {
       }
       std::cout << "\n";
     }
+    csv.close();  // complete on disk before the chart reads it
+    drawScoresChart(o.out_dir + "/perception_eval.csv", o.noises,
+                    o.out_dir + "/perception_eval.png");
     std::cout << "CSV and pictures in " << o.out_dir << "\n";
     return kExitOk;
   });

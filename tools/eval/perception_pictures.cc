@@ -5,6 +5,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "common/plot.h"
+
 namespace marblebot::perception::eval {
 
 void drawScanPicture(const World& world, const Pose2D& pose, const Scan& scan,
@@ -50,6 +52,27 @@ void drawCameraPicture(const sim::RgbImage& image, const std::vector<CameraMarbl
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 255}, 1);
   }
   cv::imwrite(path, bgr);
+}
+
+bool drawScoresChart(const std::string& csv, const std::vector<double>& noises,
+                     const std::string& png) {
+  std::ostringstream g;
+  g << "set title \"perception-eval: pooled ratios (seeds pooled; lower is better for FP rate "
+       "and range error)\"\n"
+       "set style data histograms; set style histogram clustered gap 1\n"
+       "set yrange [0:1.05]; set ylabel \"ratio\"; set key outside top center horizontal\n"
+       "set xtics rotate by -45 scale 0 font \",8\"; set bmargin 11; set rmargin 10\n"
+       "plot ";
+  // One series per σ: the CSV's pooled rows of unit "ratio" at that σ (awk in gnuplot's
+  // single-quoted string, where '' is a quote). The CSV writes σ with the stream's default
+  // precision, so awk compares numbers, not text.
+  for (std::size_t i = 0; i < noises.size(); ++i) {
+    g << (i ? ", " : "")
+      << "'< awk -F, ''$2 == \"pooled\" && $5 == \"ratio\" && $1 == " << noises[i] << "'' " << csv
+      << "' using 4" << (i ? "" : ":xtic(3)") << " title \"sigma " << noises[i] << " m\"";
+  }
+  g << "\n";
+  return plotPng(png, g.str(), "1100,600");
 }
 
 }  // namespace marblebot::perception::eval

@@ -25,4 +25,9 @@ void drawScanPicture(const World& world, const Pose2D& pose, const Scan& scan,
 void drawCameraPicture(const sim::RgbImage& image, const std::vector<CameraMarble>& found,
                        const std::string& path);
 
+// The table's chart: every pooled ratio of perception_eval.csv (`csv`), one bar per noise σ,
+// through tools/plot (common/plot.h). False when no chart could be drawn (said on stderr).
+bool drawScoresChart(const std::string& csv, const std::vector<double>& noises,
+                     const std::string& png);
+
 }  // namespace marblebot::perception::eval

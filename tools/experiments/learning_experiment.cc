@@ -19,6 +19,7 @@
 
 #include "common/cli.h"
 #include "common/data_path.h"
+#include "common/progress.h"
 #include "common/rng.h"
 #include "common/world.h"
 #include "learning/dp.h"
@@ -80,7 +81,8 @@ int a1(const Options& o) {
   std::map<int, double> areas;
   for (const auto& r : rooms.rooms()) counts[r.label] = 0, areas[r.label] = r.area;
   int total = 0, outside = 0;
-  for (int run = 1; run <= o.runs; ++run) {
+  mb::Progress progress = mb::Progress::onStderr("learning a1", o.runs, "runs");
+  for (int run = 1; run <= o.runs; ++run, progress.step()) {
     // The simulator's own draw for seed `run` (its marble stream is stream 0).
     for (const auto& m : mb::sim::spawnMarbles(world, rules, mb::streamSeed(run, 0))) {
       const int room = world.roomAt(m.position);
@@ -91,6 +93,7 @@ int a1(const Options& o) {
         ++outside;
     }
   }
+  progress.finish();
   const auto p = ml::roomProbabilities(counts, areas, 0.0);  // the seed's rule: no prior
   double weight_sum = 0.0;
   for (const auto& [room, w] : world.marbles.spawn_weights) weight_sum += w;
@@ -129,10 +132,12 @@ int a3(const Options& o) {
             << o.trials << " trials x " << o.episodes << " episodes per epsilon (alpha 0.1, gamma "
             << mdp.gamma() << ")\n"
             << "epsilon  reward (last 10 %)  iterations (last 10 %)  greedy optimal at the end\n";
+  mb::Progress progress =
+      mb::Progress::onStderr("learning a3", long(epsilons.size()) * o.trials, "trials");
   for (double eps : epsilons) {
     std::vector<double> reward(o.episodes, 0.0), steps(o.episodes, 0.0);
     int optimal = 0;
-    for (int t = 0; t < o.trials; ++t) {
+    for (int t = 0; t < o.trials; ++t, progress.step()) {
       ml::QParams params;
       params.epsilon = eps;
       params.seed = mb::streamSeed(o.seed, static_cast<std::uint64_t>(t));
@@ -145,6 +150,7 @@ int a3(const Options& o) {
       const ml::Rollout r = q.policy();
       optimal += r.terminated && std::abs(r.discounted_return - dp.startValue()) < 1e-9;
     }
+    progress.interrupt();  // the table's row below, not in the middle of the bar
     double tail_r = 0.0, tail_s = 0.0;
     const long tail = std::max<long>(1, o.episodes / 10);
     for (long e = 0; e < o.episodes; ++e) {
@@ -227,6 +233,9 @@ int convergence(const Options& o) {
       {"fourteen_seed.json", {1000, 3000, 10000, 30000, 100000, 300000, 1000000}, 5}};
   std::cout << "graph               episodes  median gap  worst gap  (greedy policy vs DP, % of "
                "the optimum)\n";
+  long runs = 0;
+  for (const auto& c : cases) runs += c.seeds;
+  mb::Progress progress = mb::Progress::onStderr("learning convergence", runs, "seeds");
   for (const auto& c : cases) {
     const ml::RoomMdp mdp(ml::readRoomGraph(example(c.file)));
     const ml::DpSolution dp(mdp);
@@ -244,7 +253,9 @@ int convergence(const Options& o) {
         csv << c.file << ',' << checkpoint << ',' << seed << ',' << std::max(0.0, gap) << ','
             << r.terminated << '\n';
       }
+      progress.step();
     }
+    progress.interrupt();
     for (auto& [episodes, g] : gaps) {
       std::sort(g.begin(), g.end());
       const double median =
@@ -266,7 +277,8 @@ int heuristic(const Options& o) {
   std::mt19937_64 rng(o.seed);
   std::vector<double> gaps, looping_gaps;
   const int cases = o.trials;
-  for (int c = 0; c < cases; ++c) {
+  mb::Progress progress = mb::Progress::onStderr("learning heuristic", cases, "buildings");
+  for (int c = 0; c < cases; ++c, progress.step()) {
     ml::RoomGraphSpec spec;
     const int n = 8 + static_cast<int>(mb::uniformIndex(rng, 9));
     spec.start = 1;
@@ -295,6 +307,7 @@ int heuristic(const Options& o) {
     (finishes ? gaps : looping_gaps).push_back(gap);
     csv << c << ',' << n << ',' << best << ',' << h << ',' << gap << ',' << finishes << '\n';
   }
+  progress.finish();
   std::sort(gaps.begin(), gaps.end());
   double mean = 0.0;
   int optimal = 0;

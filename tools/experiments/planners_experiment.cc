@@ -6,6 +6,7 @@
 // tick. Reports success, distance driven, time, closest approach of the robot centre to a
 // wall, and driven (and planned) length over the oracle's shortest path; table on stdout,
 // --csv, --png.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "common/cli.h"
 #include "common/input_error.h"
 #include "common/log.h"
+#include "common/progress.h"
 #include "common/wall_distance.h"
 #include "common/world.h"
 #include "common/world_picture.h"
@@ -437,6 +439,9 @@ int main(int argc, char** argv) {
 
     std::vector<Run> runs;
     std::map<std::string, Summary> by_planner;
+    const long planner_count = 1 + std::count(planners.begin(), planners.end(), ',');
+    mb::Progress progress = mb::Progress::onStderr(
+        "planners-experiment", planner_count * static_cast<long>(targets.size()), "runs");
     std::stringstream list(planners);
     for (std::string name; std::getline(list, name, ',');) {
       std::unique_ptr<pl::PathPlanner> planner;
@@ -461,11 +466,13 @@ int main(int argc, char** argv) {
         }
         by_planner[name].add(runs.back());
         const Run& r = runs.back();
-        mb::logInfo(name, " room ", t.label, ": ", r.reached ? "reached" : "NOT reached: " + r.why,
-                    ", ", fixed(r.distance, 1), " m / oracle ", fixed(t.oracle, 1), " m, closest ",
-                    fixed(r.closest, 2), " m");
+        progress.step(1, name + " room " + std::to_string(t.label) + ": " +
+                             (r.reached ? "reached" : "NOT reached: " + r.why) + ", " +
+                             fixed(r.distance, 1) + " m / oracle " + fixed(t.oracle, 1) +
+                             " m, closest " + fixed(r.closest, 2) + " m");
       }
     }
+    progress.finish();
     printRuns(runs);
     printSummary(by_planner);
     if (!csv_path.empty()) writeCsv(csv_path, runs);
