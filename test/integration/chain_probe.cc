@@ -19,32 +19,15 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "sim/lidar_config.h"
+#include "test/integration/probe_messages.h"
 
 namespace {
 
 using namespace marblebot;
 
 laser_scan_t makeScan(std::int64_t tick) {
-  laser_scan_t scan{};
-  scan.utime = tick * 100000;
-  scan.tick = tick;
-  const sim::LidarConfig lidar;
-  scan.angle_min = static_cast<float>(lidar.angle_min);
-  scan.angle_increment = static_cast<float>(lidar.angleIncrement());
-  scan.range_min = static_cast<float>(lidar.range_min);
-  scan.range_max = static_cast<float>(lidar.range_max);
-  scan.mount_x = static_cast<float>(lidar.mount_x);
-  scan.mount_height = static_cast<float>(lidar.mount_height);
-  scan.nranges = lidar.beams;
-  scan.ranges.assign(lidar.beams, 5.0f);  // an open room: nothing near
-  return scan;
-}
-
-pose2d_t makePose(std::int64_t tick) {
-  pose2d_t pose{};
-  pose.utime = tick * 100000;
-  pose.tick = tick;
-  return pose;
+  // An open room: nothing near.
+  return probe::scanMessage(tick, std::vector<float>(sim::LidarConfig{}.beams, 5.0f));
 }
 
 // Spins until `done` or `seconds` of wall time have passed (a bound, not a wait for
@@ -84,7 +67,7 @@ int burst(LcmNode& node, pid_t pid, const std::string& name, int count) {
     goal.utime = tick * 100000;
     goal.tick = tick;
     node.publish("GOAL", goal);
-    node.publish("POSE_TRUTH", makePose(tick));
+    node.publish("POSE_TRUTH", probe::poseMessage(tick));
     node.publish("SCAN", makeScan(tick));
   }
   kill(pid, SIGCONT);

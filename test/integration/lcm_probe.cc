@@ -12,26 +12,18 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "sim/lidar_config.h"
+#include "test/integration/probe_messages.h"
 
 namespace {
 
 using marblebot::laser_scan_t;
 
+// A pattern that changes with the tick, so that every field check means something.
 laser_scan_t makeScan(int64_t tick) {
-  laser_scan_t scan{};
-  scan.utime = tick * 100000;
-  scan.tick = tick;
-  const marblebot::sim::LidarConfig lidar;  // the simulated lidar's geometry
-  scan.angle_min = static_cast<float>(lidar.angle_min);
-  scan.angle_increment = static_cast<float>(lidar.angleIncrement());
-  scan.range_min = static_cast<float>(lidar.range_min);
-  scan.range_max = static_cast<float>(lidar.range_max);
-  scan.mount_x = static_cast<float>(lidar.mount_x);
-  scan.mount_height = static_cast<float>(lidar.mount_height);
-  scan.nranges = lidar.beams;
-  for (int i = 0; i < lidar.beams; ++i)
-    scan.ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
-  return scan;
+  std::vector<float> ranges;
+  for (int i = 0; i < marblebot::sim::LidarConfig{}.beams; ++i)
+    ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
+  return marblebot::probe::scanMessage(tick, std::move(ranges));
 }
 
 bool matches(const laser_scan_t& got) {

@@ -23,31 +23,21 @@
 
 #include "common/cli.h"
 #include "common/lcm_node.h"
+#include "test/integration/probe_messages.h"
 #include "test/perception/synthetic.h"
 
 namespace {
 
 using namespace marblebot;
 namespace pt = marblebot::perception::testing;
+using probe::poseMessage;
 
 const Vec2 kMarble(3.0, 0.3);
 
 laser_scan_t scanMessage(std::int64_t tick, int beams) {
   pt::SyntheticWorld world{{{{4.0, -10}, {4.0, 10}}}, {{kMarble, 0.4899}}};
-  const auto scan = pt::makeScan(world, Pose2D{}, 0.0, 1, beams);
-  laser_scan_t m;
-  m.utime = tick * 100000;
-  m.tick = tick;
-  m.angle_min = static_cast<float>(scan.angle_min);
-  m.angle_increment = static_cast<float>(scan.angle_increment);
-  m.range_min = 0.08f;
-  m.range_max = 10.0f;
-  m.mount_x = 0.2f;
-  m.mount_y = 0.0f;
-  m.mount_height = 0.4f;
-  m.ranges = scan.ranges;
-  m.nranges = static_cast<int>(m.ranges.size());
-  return m;
+  // The synthetic scan has the reference lidar's geometry over `beams` beams, as the message.
+  return probe::scanMessage(tick, pt::makeScan(world, Pose2D{}, 0.0, 1, beams).ranges);
 }
 
 image_t imageMessage(std::int64_t tick, int width = 320) {
@@ -86,13 +76,6 @@ std::map<std::string, std::int64_t> dropKinds(const std::string& state) {
     if (eq != std::string::npos) kinds[word.substr(0, eq)] = std::stoll(word.substr(eq + 1));
   }
   return kinds;
-}
-
-pose2d_t poseMessage(std::int64_t tick) {
-  pose2d_t p{};
-  p.utime = tick * 100000;
-  p.tick = tick;
-  return p;
 }
 
 }  // namespace

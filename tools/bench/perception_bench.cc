@@ -79,66 +79,59 @@ const Data& data() {
   return d;
 }
 
-void BM_Preprocess(benchmark::State& state) {
-  const Data& d = data();
-  std::size_t i = 0;
+// The one fixture of every case: the 64 poses' data, cycled, one item per iteration.
+// `work(k, n)` runs on pose k at iteration n and returns what it made (kept from the
+// optimiser).
+template <class Work>
+void overPoses(benchmark::State& state, Work work) {
+  const std::size_t poses = data().poses.size();
+  std::size_t n = 0;
   for (auto _ : state) {
-    const auto& scan = d.scans[i++ % d.scans.size()];
-    auto segments =
-        splitSegments(scanPoints(scan, d.poses[i % d.poses.size()]), scan.angle_increment);
-    benchmark::DoNotOptimize(segments);
+    auto made = work(n % poses, n);
+    benchmark::DoNotOptimize(made);
+    ++n;
   }
   state.SetItemsProcessed(state.iterations());
 }
 
-template <class Extract>
-void runLines(benchmark::State& state, Extract extract) {
+void BM_Preprocess(benchmark::State& state) {
   const Data& d = data();
-  LineConfig config;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    auto lines = extract(d.segments[i++ % d.segments.size()], config);
-    benchmark::DoNotOptimize(lines);
-  }
-  state.SetItemsProcessed(state.iterations());
+  overPoses(state, [&](std::size_t k, std::size_t) {
+    return splitSegments(scanPoints(d.scans[k], d.poses[k]), d.scans[k].angle_increment);
+  });
 }
 
 void BM_IncrementalLines(benchmark::State& state) {
-  runLines(state, [](const auto& s, const auto& c) { return incrementalLines(s, c); });
+  const LineConfig config;
+  overPoses(state, [&](std::size_t k, std::size_t) {
+    return incrementalLines(data().segments[k], config);
+  });
 }
+
 void BM_SplitAndMerge(benchmark::State& state) {
-  runLines(state, [](const auto& s, const auto& c) { return splitAndMerge(s, c); });
+  const LineConfig config;
+  overPoses(state,
+            [&](std::size_t k, std::size_t) { return splitAndMerge(data().segments[k], config); });
 }
 
 void BM_NoiseEstimate(benchmark::State& state) {
-  const Data& d = data();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    auto estimate = estimateRangeNoise(d.segments[i++ % d.segments.size()]);
-    benchmark::DoNotOptimize(estimate);
-  }
-  state.SetItemsProcessed(state.iterations());
+  overPoses(state,
+            [&](std::size_t k, std::size_t) { return estimateRangeNoise(data().segments[k]); });
 }
 
 void BM_LidarMarbles(benchmark::State& state) {
   const Data& d = data();
-  LidarMarbleConfig config;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % d.segments.size();
-    auto marbles =
-        detectLidarMarbles(d.segments[k], d.scans[k].mount, d.poses[k], config, d.open_angles[k]);
-    benchmark::DoNotOptimize(marbles);
-  }
-  state.SetItemsProcessed(state.iterations());
+  const LidarMarbleConfig config;
+  overPoses(state, [&](std::size_t k, std::size_t) {
+    return detectLidarMarbles(d.segments[k], d.scans[k].mount, d.poses[k], config,
+                              d.open_angles[k]);
+  });
 }
 
 void BM_CameraMarbles(benchmark::State& state) {
   const Data& d = data();
   CameraMarbleDetector detector;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % d.images.size();
+  overPoses(state, [&](std::size_t k, std::size_t) {
     const auto& image = d.images[k];
     CameraFrame f;
     f.width = image.width;
@@ -149,22 +142,16 @@ void BM_CameraMarbles(benchmark::State& state) {
     f.cx = d.camera.cx();
     f.cy = d.camera.cy();
     f.rgb = image.rgb.data();
-    auto marbles = detector.detect(f, d.poses[k]);
-    benchmark::DoNotOptimize(marbles);
-  }
-  state.SetItemsProcessed(state.iterations());
+    return detector.detect(f, d.poses[k]);
+  });
 }
 
 void BM_FullScanPipeline(benchmark::State& state) {
   const Data& d = data();
   Pipeline pipeline;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i % d.scans.size();
-    auto result = pipeline.processScan(static_cast<std::int64_t>(i++), d.scans[k], d.poses[k]);
-    benchmark::DoNotOptimize(result);
-  }
-  state.SetItemsProcessed(state.iterations());
+  overPoses(state, [&](std::size_t k, std::size_t n) {
+    return pipeline.processScan(static_cast<std::int64_t>(n), d.scans[k], d.poses[k]);
+  });
 }
 
 BENCHMARK(BM_Preprocess);
