@@ -30,6 +30,7 @@ def main():
     ap.add_argument("--load", default="")
     ap.add_argument("--config", default="defaults")
     ap.add_argument("--json")
+    ap.add_argument("--csv", help="per node and tick: compute, decode, encode, send (ms), for the chart")
     a = ap.parse_args()
     sim = last_json(f"{a.dir}/sim.json")
     planner = last_json(f"{a.dir}/planner.json")
@@ -91,6 +92,12 @@ def main():
         print(f"learner (not in the per-tick chain): {json.dumps(nodes['learner'])}")
     if a.json:
         json.dump(report, open(a.json, "w"), indent=1)
+    if a.csv:
+        with open(a.csv, "w") as f:
+            f.write("node,compute,decode,encode,send,cpu\n")
+            for name, n in report["nodes"].items():
+                p = n["per_tick"]
+                f.write(f"{name},{p['compute']},{p['decode']},{p['encode']},{p['send']},{n['cpu']}\n")
 
 
 if __name__ == "__main__":
