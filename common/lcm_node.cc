@@ -53,8 +53,19 @@ std::string withReceiveBuffer(const std::string& url) {
          "recv_buf_size=" + std::to_string(kReceiveBufferBytes);
 }
 
+namespace {
+
+// A log URL runs the node on LCM's in-process queue, which the log feeds.
+std::unique_ptr<LogFeed> openLog(const std::string& url) {
+  const std::optional<LogUrl> log = parseLogUrl(url);
+  return log ? std::make_unique<LogFeed>(*log) : nullptr;
+}
+
+}  // namespace
+
 LcmNode::LcmNode(std::string name, const std::string& url)
-    : name_(std::move(name)), lcm_(std::make_unique<lcm::LCM>(withReceiveBuffer(url))) {
+    : name_(std::move(name)), log_(openLog(url)) {
+  lcm_ = std::make_unique<lcm::LCM>(log_ ? std::string("memq://") : withReceiveBuffer(url));
   if (!lcm_->good()) throw LcmUnavailable(unavailableMessage(url));
   installStopHandlers();
   next_heartbeat_ = std::chrono::steady_clock::now();
@@ -129,9 +140,20 @@ void LcmNode::heartbeatIfDue() {
   next_heartbeat_ = now + std::chrono::seconds(1);
 }
 
+// A log: what the node published in answer is handled first (as the network would deliver
+// it), then the next recorded event; no waiting, the log's end ends the loop.
+bool LcmNode::spinLogOnce() {
+  if (lcm_->handleTimeout(0) > 0) return !stopRequested();
+  if (!log_->feedNext(*lcm_)) return false;
+  if (lcm_->handleTimeout(0) < 0) throw std::runtime_error("LCM handle failed on the log");
+  heartbeatIfDue();
+  return !stopRequested();
+}
+
 bool LcmNode::spinOnce(int timeout_ms) {
   heartbeatIfDue();
   if (stopRequested()) return false;
+  if (log_) return spinLogOnce();
   const auto until_beat = std::chrono::duration_cast<std::chrono::milliseconds>(
       next_heartbeat_ - std::chrono::steady_clock::now());
   const int wait = std::max(0, std::min<int>(timeout_ms, static_cast<int>(until_beat.count())));

@@ -3,6 +3,12 @@
 // SIGINT/SIGTERM. It also keeps the node's TickLedger (inputs answered, late, skipped) and
 // TickTiming (decode, compute, encode, send), reported in HEARTBEAT and summary(). The
 // logic a node runs lives in its part's library, not here.
+//
+// One interface, three transports, chosen by the URL alone (as Drake's DrakeLcmInterface
+// has DrakeLcm and DrakeLcmLog): `udpm://...` the network, `memq://` LCM's in-process
+// queue, `file://LOG[?out=OUT]` a recorded log fed in order as fast as the node handles
+// it (common/lcm_log_feed.h; spinOnce returns false at its end). A node has no other code
+// path for logs.
 #pragma once
 
 #include <chrono>
@@ -14,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "common/lcm_log_feed.h"
 #include "common/log_limit.h"
 #include "common/tick_ledger.h"
 #include "common/tick_timing.h"
@@ -46,13 +53,16 @@ struct NodeCounters {
 class LcmNode {
  public:
   // Opens LCM at `url` (see resolveLcmUrl) and installs the SIGINT/SIGTERM handlers.
-  // Throws LcmUnavailable with the fix when the UDP multicast self-test fails.
+  // Throws LcmUnavailable with the fix when the UDP multicast self-test fails, InputError
+  // naming the file when a log URL's file cannot be opened.
   LcmNode(std::string name, const std::string& url);
   ~LcmNode();
   LcmNode(const LcmNode&) = delete;
   LcmNode& operator=(const LcmNode&) = delete;
 
   const std::string& name() const { return name_; }
+  // True when the node reads a log (a file:// URL).
+  bool readsLog() const { return log_ != nullptr; }
   lcm::LCM& lcm() { return *lcm_; }
 
   // Calls `handler` with every message on `channel` that decodes as Msg; a message that
@@ -92,12 +102,13 @@ class LcmNode {
     }
     const auto encoded = Clock::now();
     lcm_->publish(channel, encode_buffer_.data(), static_cast<unsigned int>(size));
+    if (log_) log_->record(channel, encode_buffer_.data(), static_cast<unsigned int>(size));
     timing_.encode_ms += msBetween(start, encoded);
     timing_.send_ms += msSince(encoded);
   }
 
   // Handles at most one message, waiting up to `timeout_ms`; sends a HEARTBEAT when one is
-  // due. Returns false once a stop was requested.
+  // due. Returns false once a stop was requested, or (a log URL) once the log has ended.
   bool spinOnce(int timeout_ms = 100);
   // spinOnce until a stop is requested.
   void spin();
@@ -150,6 +161,7 @@ class LcmNode {
   void noteDecodeError(const std::string& channel);
   void noteHandlerError(const std::string& channel, const char* what);
   void heartbeatIfDue();
+  bool spinLogOnce();
 
   // LCM 1.3.1 takes only plain function pointers: each handler lives here and a static
   // trampoline calls it.
@@ -163,6 +175,7 @@ class LcmNode {
 
   std::string name_;
   std::unique_ptr<lcm::LCM> lcm_;
+  std::unique_ptr<LogFeed> log_;  // set for a file:// URL
   std::vector<std::unique_ptr<Subscription>> handlers_;
   NodeCounters counters_;
   TickLedger ledger_;

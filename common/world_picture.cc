@@ -1,5 +1,6 @@
 #include "common/world_picture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -28,6 +29,29 @@ cv::Point pictureAt(const World& world, const cv::Mat& picture, const Vec2& p) {
   return {static_cast<int>(std::lround((p.x() - o.x()) / world.grid.resolution() * scale)),
           static_cast<int>(
               std::lround(picture.rows - (p.y() - o.y()) / world.grid.resolution() * scale))};
+}
+
+cv::Scalar trailColour(double fraction) {
+  const double f = std::clamp(fraction, 0.0, 1.0);
+  return {0, 200 * (1 - f), 255 * f};
+}
+
+void drawTrail(cv::Mat& picture, const std::vector<Vec2>& path,
+               const std::function<cv::Point(const Vec2&)>& at, int thickness) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    cv::line(picture, at(path[i - 1]), at(path[i]),
+             trailColour(static_cast<double>(i) / path.size()), thickness, cv::LINE_AA);
+  }
+}
+
+void drawTrail(const World& world, cv::Mat& picture, const std::vector<Vec2>& path, int thickness) {
+  drawTrail(
+      picture, path, [&](const Vec2& p) { return pictureAt(world, picture, p); }, thickness);
+}
+
+int marblePixels(const World& world, const cv::Mat& picture) {
+  return std::max(3, pictureAt(world, picture, Vec2(world.marbles.radius, 0)).x -
+                         pictureAt(world, picture, Vec2(0, 0)).x);
 }
 
 cv::Mat drawWorld(const World& world, int target_width) {

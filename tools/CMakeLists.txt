@@ -29,6 +29,14 @@ marblebot_executable(marblebot-run-picture
   SOURCES run_picture.cc
   DEPS marblebot_common marblebot::lcmtypes PkgConfig::OPENCV CLI11::CLI11)
 
+# Two LCM logs compared channel by channel (tools/replay --rerun).
+marblebot_executable(marblebot-log-diff
+  SOURCES log_diff.cc
+  DEPS marblebot_core marblebot::lcmtypes CLI11::CLI11)
+
+# The viewer: live LCM or a log, window, PNG snapshots, MP4, summary (tools/viewer/).
+add_subdirectory(viewer)
+
 # In-process experiments (tools/experiments/).
 add_subdirectory(experiments)
 

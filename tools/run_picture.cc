@@ -1,6 +1,7 @@
 // marblebot-run-picture: draws a recorded run (an lcm-logger file) over its world: the
 // true path (POSE_TRUTH) from green to red, and where marbles were collected
-// (MARBLE_EVENT). A first picture of a run; the viewer of a later issue goes further.
+// (MARBLE_EVENT). marblebot-viewer (tools/viewer/) draws everything else; both share
+// common/world_picture.
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
@@ -59,14 +60,8 @@ Recorded readLog(const std::string& path) {
 
 cv::Mat draw(const World& world, const Recorded& run) {
   cv::Mat picture = drawWorld(world, 1400);
-  for (std::size_t i = 1; i < run.path.size(); ++i) {
-    const double f = static_cast<double>(i) / run.path.size();
-    cv::line(picture, pictureAt(world, picture, run.path[i - 1]),
-             pictureAt(world, picture, run.path[i]), cv::Scalar(0, 200 * (1 - f), 255 * f), 2,
-             cv::LINE_AA);
-  }
-  const int marble_px = std::max(3, pictureAt(world, picture, Vec2(world.marbles.radius, 0)).x -
-                                        pictureAt(world, picture, Vec2(0, 0)).x);
+  drawTrail(world, picture, run.path);
+  const int marble_px = marblePixels(world, picture);
   for (const Vec2& m : run.collected) {
     cv::circle(picture, pictureAt(world, picture, m), marble_px, cv::Scalar(204, 0, 0), 2,
                cv::LINE_AA);
