@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # viewer_replay.sh ROOT CHECK WORK: records a short lockstep smallworld run (sim,
-# perception, control, planner, 3 s simulated), then
+# perception, control, planner, 6 s simulated), then
 #  - marblebot-viewer draws it from the log to a summary PNG and an MP4 (and once more to
 #    the PNG-sequence fallback), which CHECK (viewer_check) compares with the log's poses
 #    and the world, and the frame counts with the simulated time;
@@ -15,7 +15,7 @@ rm -rf "$work"; mkdir -p "$work"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$root/tools/launch" --world "$world" --seed 1 --max-sim-time 3 --without learner \
+"$root/tools/launch" --world "$world" --seed 1 --max-sim-time 6 --without learner \
   --logs "$work/logs" > "$work/launch.out" 2>&1
 log="$(ls "$work"/logs/*.lcmlog 2> /dev/null | head -1)"
 [ -s "$log" ] || { cat "$work/launch.out"; fail "tools/launch recorded no log"; }

@@ -63,6 +63,13 @@ void checkSummary(const cv::Mat& png, const World& world, const Poses& poses) {
     }
     return false;
   };
+  // drawWorld's start arrow is red too: max(1 m, 3 % of the world) long from the start.
+  const double arrow_m =
+      std::max(1.0, 0.03 * std::max(world.grid.widthMetres(), world.grid.heightMetres()));
+  auto nearStartArrow = [&](const cv::Point& px) {
+    const cv::Point s = view.at(world.robot_start.position());
+    return std::hypot(s.x - px.x, s.y - px.y) <= 1.15 * arrow_m * view.px_per_m + 3;
+  };
   // The map: every wall cell away from the trail is dark, and most room cells light.
   int walls = 0, dark_walls = 0, free_cells = 0, light_free = 0;
   for (int row = 0; row < world.grid.height(); row += 2) {
@@ -104,7 +111,7 @@ void checkSummary(const cv::Mat& png, const World& world, const Poses& poses) {
     for (int x = 0; x < map.cols; ++x) {
       if (!isTrail(map.at<cv::Vec3b>(y, x))) continue;
       ++trail_px;
-      stray += !nearTrail({x, y});
+      stray += !nearTrail({x, y}) && !nearStartArrow({x, y});
     }
   }
   expect(trail_px > 0 && stray <= 0.02 * trail_px,
@@ -118,8 +125,9 @@ int countFrames(const std::string& video, cv::Size size) {
     for (;; ++n) {
       char name[32];
       std::snprintf(name, sizeof name, "/frame_%06d.png", n);
+      if (!std::filesystem::exists(video + name)) break;
       const cv::Mat f = cv::imread(video + name);
-      if (f.empty()) break;
+      if (f.empty()) return -1;
       if (f.size() != size) return -1;
     }
     return n;
