@@ -191,6 +191,7 @@ cv::Mat Painter::frame(const Scene& s) const {
   // The plan's rooms in order, searched ones ticked, the current one in red.
   int x = 10;
   const std::vector<int> searched = s.mission ? s.mission->rooms_searched : std::vector<int>{};
+  if (s.plan.empty()) text(panel, "no ROOM_PLAN (the planner's own order)", {10, y}, 0.45);
   for (int room : s.plan) {
     const bool done = std::find(searched.begin(), searched.end(), room) != searched.end();
     const bool current = s.mission && s.mission->current_room == room;
