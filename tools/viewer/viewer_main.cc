@@ -75,6 +75,8 @@ class Viewer {
     if (!o.world.empty()) world_ = loadWorld(o.world);
     window_ = !o.headless && std::getenv("DISPLAY") != nullptr && *std::getenv("DISPLAY") != 0;
     subscribe();
+    // Said once subscribed: from here on nothing sent is missed (a script can wait for it).
+    logInfo(node->readsLog() ? "reading " + o.log : "listening", window_ ? ", in a window" : "");
   }
 
   int run() {
