@@ -5,11 +5,13 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <marblebot/heartbeat_t.hpp>
 #include <nlohmann/json.hpp>
 
 #include "common/log.h"
+#include "common/rng.h"
 
 namespace marblebot {
 namespace {
@@ -22,6 +24,13 @@ std::pair<double, double> cpuMs() {
   getrusage(RUSAGE_SELF, &usage);
   const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
   return {ms(usage.ru_utime), ms(usage.ru_stime)};
+}
+
+// FNV-1a: the same number for a name with every standard library (std::hash is not).
+std::uint64_t nameHash(const std::string& name) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : name) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return h;
 }
 
 extern "C" void onStopSignal(int) { g_stop.store(true); }
@@ -53,11 +62,83 @@ std::string withReceiveBuffer(const std::string& url) {
          "recv_buf_size=" + std::to_string(kReceiveBufferBytes);
 }
 
+TestLoss parseTestLoss(const char* value) {
+  TestLoss loss;
+  if (value == nullptr || *value == '\0') return loss;
+  const std::string text(value);
+  const auto bad = [&] {
+    return std::invalid_argument("MARBLEBOT_TEST_LOSS: '" + text +
+                                 "' is not RATE[:SEED] with RATE in [0, 1]");
+  };
+  std::size_t used = 0;
+  try {
+    loss.rate = std::stod(text, &used);
+    if (used < text.size()) {
+      if (text[used] != ':' || used + 1 == text.size()) throw bad();
+      std::size_t seed_used = 0;
+      loss.seed = std::stoull(text.substr(used + 1), &seed_used);
+      if (used + 1 + seed_used != text.size()) throw bad();
+    }
+  } catch (const std::logic_error&) {
+    throw bad();
+  }
+  if (!(loss.rate >= 0.0 && loss.rate <= 1.0)) throw bad();
+  return loss;
+}
+
 LcmNode::LcmNode(std::string name, const std::string& url)
-    : name_(std::move(name)), lcm_(std::make_unique<lcm::LCM>(withReceiveBuffer(url))) {
+    : name_(std::move(name)),
+      lcm_(std::make_unique<lcm::LCM>(withReceiveBuffer(url))),
+      loss_(parseTestLoss(std::getenv("MARBLEBOT_TEST_LOSS"))),
+      // Each node its own stream of the one seed, so two nodes do not lose the same ticks.
+      loss_rng_(streamSeed(loss_.seed, nameHash(name_))) {
   if (!lcm_->good()) throw LcmUnavailable(unavailableMessage(url));
   installStopHandlers();
   next_heartbeat_ = std::chrono::steady_clock::now();
+  if (loss_.rate > 0.0) {
+    logWarn("MARBLEBOT_TEST_LOSS: dropping ", loss_.rate * 100.0,
+            " % of received messages (fault-injection test)");
+  }
+}
+
+bool LcmNode::loseForTest() {
+  if (loss_.rate <= 0.0 || uniform01(loss_rng_) >= loss_.rate) return false;
+  ++counters_.test_lost;
+  return true;
+}
+
+void LcmNode::watchSim(double silence_s) {
+  sim_silence_s_ = silence_s;
+  const auto heard = [this] {
+    sim_last_heard_ = Clock::now();
+    sim_heard_ = true;
+    if (!sim_silent_) return;
+    sim_silent_ = false;
+    state_ = state_before_silence_;
+    logInfo("marblebot-sim is back");
+  };
+  // Raw, so these bookkeeping subscriptions do not count as the node's inputs.
+  subscribeRaw("SIM_STATUS", [heard](const lcm::ReceiveBuffer*) { heard(); });
+  subscribeRaw("HEARTBEAT", [heard](const lcm::ReceiveBuffer* buffer) {
+    heartbeat_t beat;
+    if (beat.decode(buffer->data, 0, buffer->data_size) >= 0 && beat.node == "marblebot-sim" &&
+        beat.state != "stopping") {
+      heard();
+    }
+  });
+}
+
+// Liveness, so wall time: the simulator sends HEARTBEAT and SIM_STATUS at 1 Hz of wall
+// time in every mode, also while lockstep waits.
+void LcmNode::checkSim() {
+  if (sim_silence_s_ < 0 || !sim_heard_ || sim_silent_) return;
+  if (msSince(sim_last_heard_) < sim_silence_s_ * 1e3) return;
+  sim_silent_ = true;
+  state_before_silence_ = state_;
+  state_ = "waiting_for_sim";
+  logWarn("no HEARTBEAT or SIM_STATUS from marblebot-sim for ", sim_silence_s_,
+          " s of wall time: waiting for it");
+  publishHeartbeat();
 }
 
 LcmNode::~LcmNode() = default;
@@ -66,6 +147,7 @@ LcmNode::~LcmNode() = default;
 // would leave its dispatch state half done. Every handler's exception stops here.
 void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
                          Subscription* subscription) {
+  if (subscription->node->loseForTest()) return;
   try {
     subscription->node->timeWork([&] { subscription->handler(buffer); });
   } catch (const std::exception& e) {
@@ -117,12 +199,14 @@ void LcmNode::publishHeartbeat() {
   beat.decode_ms = timing_.decode_ms;
   beat.encode_ms = timing_.encode_ms;
   beat.send_ms = timing_.send_ms;
+  ++published_["HEARTBEAT"];
   lcm_->publish("HEARTBEAT", &beat);
 }
 
 // Liveness is paced by the wall clock on purpose: it is not a decision of the node's
 // logic, and in lockstep it must keep flowing while simulation time stands still.
 void LcmNode::heartbeatIfDue() {
+  checkSim();
   const auto now = std::chrono::steady_clock::now();
   if (now < next_heartbeat_) return;
   publishHeartbeat();
@@ -177,6 +261,8 @@ std::string LcmNode::summaryJson() const {
       {"messages_in", counters_.messages_in},
       {"decode_errors", counters_.decode_errors},
       {"dropped", counters_.dropped},
+      {"test_lost", counters_.test_lost},
+      {"published", published_},
       {"answered", ledger_.answered()},
       {"skipped", ledger_.skipped()},
       {"late", ledger_.late()},

@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
+#include <map>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,7 +43,18 @@ struct NodeCounters {
   std::int64_t messages_in = 0;
   std::int64_t decode_errors = 0;
   std::int64_t dropped = 0;
+  std::int64_t test_lost = 0;  // dropped on purpose by MARBLEBOT_TEST_LOSS (tests only)
 };
+
+// MARBLEBOT_TEST_LOSS="RATE[:SEED]": a fault-injection test's packet loss where the kernel
+// has no netem. Every received message is dropped with probability RATE (0..1) before it
+// is decoded, by a seeded draw, so a lossy run is repeatable. Unset or empty: no loss.
+// Throws std::invalid_argument naming the variable on a malformed value.
+struct TestLoss {
+  double rate = 0.0;
+  std::uint64_t seed = 1;
+};
+TestLoss parseTestLoss(const char* value);
 
 class LcmNode {
  public:
@@ -84,6 +97,7 @@ class LcmNode {
   // Encodes into a buffer kept between calls, then sends: the two are timed apart.
   template <class Msg>
   void publish(const std::string& channel, const Msg& msg) {
+    ++published_[channel];
     const auto start = Clock::now();
     const int size = msg.getEncodedSize();
     if (encode_buffer_.size() < static_cast<std::size_t>(size)) encode_buffer_.resize(size);
@@ -104,6 +118,17 @@ class LcmNode {
   // Handles every message already waiting, without blocking; returns how many. A
   // realtime node calls it before acting, so that it acts on the newest input only.
   int drain();
+
+  // Watches for the simulator: once it has been heard (HEARTBEAT of marblebot-sim or
+  // SIM_STATUS), silence for `silence_s` of wall time is logged once and the node's state
+  // becomes "waiting_for_sim" (in HEARTBEAT) until it is heard again. The node keeps
+  // blocking in spinOnce meanwhile: waiting costs no CPU. A liveness check, so wall time.
+  void watchSim(double silence_s = 3.0);
+  bool simSilent() const { return sim_silent_; }
+
+  // Messages published per channel (HEARTBEAT included), in summary() as "published":
+  // what a recording of the run must hold.
+  const std::map<std::string, std::int64_t>& published() const { return published_; }
 
   // A message decoded but was rejected (out of range, wrong size, ...).
   void countDropped() { ++counters_.dropped; }
@@ -150,6 +175,8 @@ class LcmNode {
   void noteDecodeError(const std::string& channel);
   void noteHandlerError(const std::string& channel, const char* what);
   void heartbeatIfDue();
+  void checkSim();
+  bool loseForTest();
 
   // LCM 1.3.1 takes only plain function pointers: each handler lives here and a static
   // trampoline calls it.
@@ -176,6 +203,13 @@ class LcmNode {
   std::int64_t last_tick_ = -1;
   std::string state_ = "running";
   std::chrono::steady_clock::time_point next_heartbeat_{};
+  std::map<std::string, std::int64_t> published_;
+  TestLoss loss_;
+  std::mt19937_64 loss_rng_;
+  double sim_silence_s_ = -1.0;  // < 0: not watching
+  bool sim_heard_ = false, sim_silent_ = false;
+  std::string state_before_silence_;
+  Clock::time_point sim_last_heard_{};
 };
 
 }  // namespace marblebot

@@ -45,6 +45,7 @@ class ControlNode {
                                   [this](const mb::pose2d_t& m) { onPose(m); });
     node_.subscribe<mb::nav_goal_t>(config_.channels.goal,
                                     [this](const mb::nav_goal_t& m) { onGoal(m); });
+    node_.watchSim();
     mb::logInfo("engine ", config_.controller.engine_path, "; listening on ", config_.channels.scan,
                 ", ", config_.channels.pose, ", ", config_.channels.goal, "; publishing ",
                 config_.channels.drive);

@@ -49,6 +49,7 @@ class LearnerNode {
                                       [this](const mission_status_t& m) { onMission(m); });
     node_.subscribe<marble_event_t>("MARBLE_EVENT",
                                     [this](const marble_event_t& m) { onEvent(m); });
+    node_.watchSim();
     if (!options_.observe) tracker_.setPlan(plan_.policy, plan_.rollout.order);
   }
 
@@ -79,6 +80,8 @@ class LearnerNode {
         {"time_90", t90 >= 0.0 ? nlohmann::json(t90) : nlohmann::json(nullptr)},
         {"times", run.times},
         {"store", store_path_}};
+    node_.publishHeartbeat();  // the final counts, before the summary that counts it
+    summary["lcm"] = nlohmann::json::parse(node_.summaryJson());
     std::cout << summary.dump() << std::endl;
     logInfo("stopping: ", node_.counters().messages_in, " messages in, ",
             node_.counters().decode_errors, " decode errors, ", node_.counters().dropped,

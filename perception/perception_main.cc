@@ -346,6 +346,7 @@ int main(int argc, char** argv) {
     }
     LcmNode node("marblebot-perception", resolveLcmUrl(url));
     PerceptionNode perception(&node, config, pose_channel, realtime);
+    node.watchSim();
     logInfo("running: lines by ", algorithmName(config.line_algorithm), ", pose from ",
             pose_channel, ", map ", config.map.width, "x", config.map.height, " cells");
     while (node.spinOnce(100)) {

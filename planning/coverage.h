@@ -44,6 +44,7 @@ class SeenGrid {
   void lookAround(const Vec2& position, double range, double ray_step);
 
   bool seen(int index) const { return seen_[static_cast<std::size_t>(index)] != 0; }
+  void markSeen(int index) { seen_[static_cast<std::size_t>(index)] = 1; }
   // Fraction of `cells` (indices) seen; 1 for an empty list.
   double coverage(const std::vector<int>& cells) const;
   std::size_t countSeen() const;

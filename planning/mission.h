@@ -112,6 +112,14 @@ class Mission {
   void onCollected(const Vec2& position, int remaining);
 
   MissionStep step(std::int64_t utime, const Pose2D& pose);
+
+  // A restarted planner takes over a mission under way (before its first step): every
+  // free floor cell that `mapped` says perception's map already knows counts as seen, so
+  // a room covered before the restart is searched at once when its turn comes;
+  // `collected` marbles are already in (the simulator's count), `remaining` left
+  // (< 0: unknown). Returns the fraction of the floor now seen.
+  template <class Mapped>
+  double resume(Mapped&& mapped, int collected, int remaining);
   // Log lines of the calls since the last step (step returns them too).
   std::vector<std::string> takeLog();
 
@@ -192,5 +200,22 @@ class Mission {
   bool unreachable_this_tick_ = false;
   std::vector<std::string> pending_log_;
 };
+
+template <class Mapped>
+double Mission::resume(Mapped&& mapped, int collected, int remaining) {
+  const GridMap& grid = rooms_.grid();
+  std::size_t free = 0;
+  for (int row = 0; row < grid.height(); ++row) {
+    for (int col = 0; col < grid.width(); ++col) {
+      const Pixel p{col, row};
+      if (grid.at(p) != Cell::kFree) continue;
+      ++free;
+      if (mapped(grid.pixelCentre(p))) seen_.markSeen(row * grid.width() + col);
+    }
+  }
+  status_.marbles_collected = collected;
+  if (remaining >= 0) remaining_ = remaining;
+  return free == 0 ? 1.0 : static_cast<double>(seen_.countSeen()) / static_cast<double>(free);
+}
 
 }  // namespace marblebot::planning

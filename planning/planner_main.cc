@@ -8,6 +8,7 @@
 // --wait-marbles (perception running), MARBLES k as well. Every pose tick is answered or
 // counted as skipped (HEARTBEAT, exit summary); with --realtime LCM's queue is drained
 // first and only the newest pose is answered, the others skipped.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -17,11 +18,14 @@
 #include <marblebot/marble_list_t.hpp>
 #include <marblebot/mission_status_t.hpp>
 #include <marblebot/nav_goal_t.hpp>
+#include <marblebot/occupancy_grid_t.hpp>
 #include <marblebot/path_t.hpp>
 #include <marblebot/pose2d_t.hpp>
 #include <marblebot/room_plan_t.hpp>
 #include <marblebot/sim_control_t.hpp>
+#include <marblebot/sim_status_t.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "common/cli.h"
 #include "common/latest_input.h"
@@ -47,6 +51,8 @@ struct Options {
   bool realtime = false;
   bool quit_sim = false;
   bool segment = false;
+  bool resume = false;
+  double marbles_timeout = 0.0;  // s of sim time; 0: never stop for want of MARBLES
   std::string order = "nearest";
   std::string planner = "astar";
   pl::MissionConfig mission;
@@ -71,6 +77,13 @@ class PlannerNode {
     node_.subscribe<mb::heartbeat_t>("HEARTBEAT", [this](const mb::heartbeat_t& m) {
       if (m.node == "marblebot-sim" && m.state == "stopping") sim_stopping_ = true;
     });
+    node_.watchSim();
+    if (options_.resume) {
+      node_.subscribe<mb::occupancy_grid_t>("MAP",
+                                            [this](const mb::occupancy_grid_t& m) { onMap(m); });
+      node_.subscribe<mb::sim_status_t>("SIM_STATUS",
+                                        [this](const mb::sim_status_t& m) { sim_status_ = m; });
+    }
     mb::logInfo(world_.name, ": ", rooms.rooms().size(), " rooms (",
                 rooms.source() == pl::RoomSource::kLabelImage ? "label image" : "segmentation",
                 "), ", rooms.doorways().size(), " doorways; pose from ", options_.pose_channel,
@@ -94,8 +107,8 @@ class PlannerNode {
                               {"distance", s.distance},
                               {"sim_time", last_utime_ * 1e-6},
                               {"last_tick", last_tick_}};
+    node_.publishHeartbeat();  // the final counts, before the summary that counts it
     summary["lcm"] = nlohmann::json::parse(node_.summaryJson());
-    node_.publishHeartbeat();  // the final counts
     std::cout << summary.dump() << std::endl;
     mb::logInfo("stopping (mission ", s.state, "): ", node_.counters().messages_in,
                 " messages in, ", node_.counters().decode_errors, " decode errors, ",
@@ -127,7 +140,38 @@ class PlannerNode {
     answerReady();
   }
 
+  void onMap(const mb::occupancy_grid_t& m) {
+    if (m.ncells != static_cast<int>(m.cells.size()) || m.width <= 0 || m.height <= 0 ||
+        m.ncells != m.width * m.height || !(m.resolution > 0.0f)) {
+      return drop("MAP", "ncells, width or height: do not match");
+    }
+    map_ = m;
+  }
+
+  // --resume: the mission under way, from perception's MAP (what has been seen) and
+  // SIM_STATUS (marbles collected); true once taken over. Until both are in, poses wait.
+  bool resumed() {
+    if (!resume_pending_) return true;
+    if (!map_ || !sim_status_) return false;
+    const mb::occupancy_grid_t& g = *map_;
+    const auto mapped_free = [&g](const mb::Vec2& p) {
+      const int col = static_cast<int>(std::floor((p.x() - g.origin_x) / g.resolution));
+      const int row = static_cast<int>(std::floor((p.y() - g.origin_y) / g.resolution));
+      if (col < 0 || row < 0 || col >= g.width || row >= g.height) return false;
+      const int v = g.cells[static_cast<std::size_t>(row) * g.width + col];
+      return v >= 0 && v < 50;  // known and free: a marble there would have been in view
+    };
+    const int collected = sim_status_->marbles_total - sim_status_->marbles_remaining;
+    const double seen = mission_.resume(mapped_free, collected, sim_status_->marbles_remaining);
+    mb::logInfo("resumed the mission under way: ", static_cast<int>(seen * 100.0 + 0.5),
+                " % of the floor already mapped, ", collected, " marbles collected, ",
+                sim_status_->marbles_remaining, " remaining");
+    resume_pending_ = false;
+    return true;
+  }
+
   void onMarbles(const mb::marble_list_t& m) {
+    last_marbles_utime_ = std::max(last_marbles_utime_, m.utime);
     if (m.nmarbles != static_cast<int>(m.marbles.size())) {
       return drop("MARBLES", "nmarbles: does not match the list");
     }
@@ -204,7 +248,43 @@ class PlannerNode {
     }
   }
 
+  // Perception silent (realtime, --marbles-timeout): a stop goal until MARBLES come again,
+  // the mission not stepped, so the robot never drives on a view that is no longer there.
+  bool perceptionSilent(const mb::pose2d_t& m) {
+    const bool silent = options_.marbles_timeout > 0.0 && last_marbles_utime_ >= 0 &&
+                        m.utime - last_marbles_utime_ > options_.marbles_timeout * 1e6;
+    if (silent != perception_silent_) {
+      perception_silent_ = silent;
+      if (silent) {
+        mb::logWarn("t = ", m.utime * 1e-6, " s: no MARBLES for ", options_.marbles_timeout,
+                    " s of sim time: stopping until perception is back");
+      } else {
+        mb::logInfo("t = ", m.utime * 1e-6, " s: MARBLES again: the mission goes on");
+      }
+    }
+    return silent;
+  }
+
   void answer(const mb::pose2d_t& m) {
+    if (!resumed()) {
+      node_.ledger().skipped(options_.pose_channel, "restart");
+      return;
+    }
+    if (perceptionSilent(m)) {
+      mb::nav_goal_t stop{};
+      stop.utime = m.utime;
+      stop.tick = m.tick;
+      stop.kind = mb::nav_goal_t::KIND_NONE;
+      node_.publish("GOAL", stop);
+      pl::MissionStatus s = mission_.status();
+      s.state = "waiting_for_perception";
+      publishStatus(s, m.utime, m.tick);
+      last_tick_ = m.tick;
+      last_utime_ = m.utime;
+      node_.ledger().answered(options_.pose_channel, m.tick);
+      node_.endTick();
+      return;
+    }
     const pl::MissionStep step = mission_.step(m.utime, mb::Pose2D{m.x, m.y, m.theta});
     for (const std::string& line : step.log) mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
     last_tick_ = m.tick;
@@ -273,6 +353,11 @@ class PlannerNode {
   std::int64_t last_tick_ = -1;
   std::int64_t last_utime_ = 0;
   bool sim_stopping_ = false;
+  bool resume_pending_ = options_.resume;
+  std::optional<mb::occupancy_grid_t> map_;
+  std::optional<mb::sim_status_t> sim_status_;
+  std::int64_t last_marbles_utime_ = -1;
+  bool perception_silent_ = false;
   bool quit_sent_ = false;
   int drops_logged_ = 0;
 };
@@ -297,6 +382,14 @@ int main(int argc, char** argv) {
                "realtime: answer only the newest pose waiting, count the others as skipped")
       ->excludes("--wait-marbles");
   app.add_flag("--quit-sim", o.quit_sim, "ask the simulator to quit when the mission ends");
+  app.add_flag("--resume", o.resume,
+               "take over a mission under way (a restart): rooms perception's MAP already "
+               "covers count as searched, marbles collected from SIM_STATUS");
+  app.add_option("--marbles-timeout", o.marbles_timeout,
+                 "realtime with perception: a stop goal while MARBLES are older than this "
+                 "(s of sim time; 0: never)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--segment", o.segment, "segment the map into rooms even when it has labels");
   app.add_option("--order", o.order, "room order without a ROOM_PLAN: nearest or fixed")
       ->check(CLI::IsMember({"nearest", "fixed"}))

@@ -6,6 +6,7 @@
 
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -168,4 +169,51 @@ TEST(LcmNode, HeartbeatAndSummaryCarryTheLedgerAndTheTiming) {
 }
 
 }  // namespace
+TEST(LcmNode, SummaryCountsWhatWasPublishedPerChannel) {
+  LcmNode node("test-node", "memq://");
+  drive_command_t cmd{};
+  for (int i = 0; i < 3; ++i) node.publish("DRIVE", cmd);
+  node.publishHeartbeat();
+  EXPECT_EQ(node.published().at("DRIVE"), 3);
+  EXPECT_EQ(node.published().at("HEARTBEAT"), 1);
+  const std::string summary = node.summaryJson();
+  EXPECT_NE(summary.find("\"published\":{\"DRIVE\":3,\"HEARTBEAT\":1}"), std::string::npos)
+      << summary;
+}
+
+TEST(TestLoss, ParsesRateAndSeedAndRefusesNonsense) {
+  EXPECT_EQ(parseTestLoss(nullptr).rate, 0.0);
+  EXPECT_EQ(parseTestLoss("").rate, 0.0);
+  EXPECT_DOUBLE_EQ(parseTestLoss("0.05").rate, 0.05);
+  const TestLoss loss = parseTestLoss("0.05:13");
+  EXPECT_DOUBLE_EQ(loss.rate, 0.05);
+  EXPECT_EQ(loss.seed, 13u);
+  for (const char* bad : {"x", "1.5", "-0.1", "0.05:", "0.05:x", "0.05 "}) {
+    EXPECT_THROW(parseTestLoss(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(TestLoss, DropsAboutTheRateOfReceivedMessagesRepeatably) {
+  const auto received = [] {
+    setenv("MARBLEBOT_TEST_LOSS", "0.25:7", 1);
+    LcmNode node("lossy-node", "memq://");
+    unsetenv("MARBLEBOT_TEST_LOSS");
+    std::vector<std::int64_t> ticks;
+    node.subscribe<drive_command_t>("DRIVE",
+                                    [&](const drive_command_t& m) { ticks.push_back(m.tick); });
+    for (int i = 0; i < 400; ++i) {
+      drive_command_t cmd{};
+      cmd.tick = i;
+      node.publish("DRIVE", cmd);
+      node.drain();
+    }
+    EXPECT_EQ(node.counters().test_lost + static_cast<std::int64_t>(ticks.size()), 400);
+    return ticks;
+  };
+  const auto a = received();
+  EXPECT_GT(a.size(), 260u);  // 300 expected
+  EXPECT_LT(a.size(), 340u);
+  EXPECT_EQ(a, received()) << "the same seed loses the same messages";
+}
+
 }  // namespace marblebot

@@ -27,7 +27,7 @@ function(marblebot_integration_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ctest_timeout} LABELS integration)
 endfunction()
 
-foreach(part common sim perception control planning learning tools)
+foreach(part common sim perception control planning learning tools stack)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()

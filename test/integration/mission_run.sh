@@ -11,6 +11,9 @@ cat "$dir/planner.log" | grep -E "room order|searched|given up|collected|mission
 echo "sim: $(cat "$dir/sim.json")"
 echo "planner: $(cat "$dir/planner.json")"
 [ $status -eq 0 ] || { echo "FAIL: tools/launch exited $status"; exit 1; }
-# Every marble the world holds was collected (the sim says why it ended).
-grep -q '"reason":"all_collected"' "$dir/sim.json" || { echo "FAIL: not every marble collected"; exit 1; }
+# Every marble the world holds was collected (the sim's count: in realtime the planner's
+# quit may reach the sim before it ends by itself with "all_collected").
+collected="$(grep -o '"marbles_collected":[0-9]*' "$dir/sim.json" | cut -d: -f2)"
+total="$(grep -o '"marbles_total":[0-9]*' "$dir/sim.json" | cut -d: -f2)"
+[ -n "$total" ] && [ "$collected" = "$total" ] || { echo "FAIL: $collected of $total marbles collected"; exit 1; }
 echo "PASS"

@@ -16,10 +16,12 @@ if(TARGET marblebot-planner AND TARGET marblebot-sim AND TARGET marblebot-percep
   marblebot_integration_test(integration.mission_fiveroom TIMEOUT 400 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/mission_run.sh ${CMAKE_SOURCE_DIR} ${MISSION_OUT}/fiveroom
     ${WORLDS}/fiveroom.yaml 1 --max-sim-time 900)
-  # Whole-chain determinism: two runs, identical MARBLE_EVENTs and final POSE_TRUTH.
+  # Whole-chain determinism: two runs, identical logs (every channel, message for message,
+  # but the wall-clock HEARTBEAT and SIM_STATUS), MARBLE_EVENTs and final POSE_TRUTH.
   marblebot_integration_test(integration.mission_chain_determinism TIMEOUT 400 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/mission_determinism.sh ${CMAKE_SOURCE_DIR}
-    $<TARGET_FILE:mission_digest> ${MISSION_OUT}/determinism ${WORLDS}/fiveroom.yaml 1)
+    $<TARGET_FILE:mission_digest> ${MISSION_OUT}/determinism ${WORLDS}/fiveroom.yaml 1
+    $<TARGET_FILE:log_check>)
   # Ctrl-C: tools/launch stops every process it started.
   marblebot_integration_test(integration.launch_sigint_leaves_no_process TIMEOUT 120 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/launch_sigint.sh ${CMAKE_SOURCE_DIR} ${MISSION_OUT}/sigint

@@ -1,7 +1,12 @@
 // sim_recorder record|compare: the lockstep determinism check over real LCM.
-//   record --out FILE: logs every SCAN, CAMERA (hashed), ODOM, POSE_TRUTH and MARBLE_EVENT
-//     in arrival order with full precision; publishes a HEARTBEAT (so the sim can --expect
-//     it before tick 0) and exits when the sim's HEARTBEAT says "stopping".
+//   record --out FILE --script S: logs every SCAN, CAMERA (hashed), ODOM, POSE_TRUTH and
+//     MARBLE_EVENT in arrival order with full precision; publishes a HEARTBEAT (so the sim
+//     can --expect it before tick 0) and exits when the sim's HEARTBEAT says "stopping".
+//     It is the sim's lockstep peer itself: it answers tick k with DRIVE k (from the drive
+//     script, played on simulation time) only once it has recorded POSE_TRUTH k, the
+//     tick's last message. So the sim can never run ahead of the recording: a recorder
+//     beside a separate driver lost messages on a loaded machine (the sim ran on while the
+//     recorder was descheduled, and the socket's buffer overflowed with camera frames).
 //   compare A B: the two logs must agree message for message (numbers within 1e-9); also
 //     prints the MARBLE_EVENT sequence and the final POSE_TRUTH. Exit 0 when they agree.
 #include <CLI/CLI.hpp>
@@ -19,8 +24,11 @@
 #include <string>
 #include <vector>
 
+#include <marblebot/drive_command_t.hpp>
+
 #include "common/cli.h"
 #include "common/lcm_node.h"
+#include "sim/drive_script.h"
 
 namespace {
 
@@ -39,15 +47,31 @@ std::string fmt(const char* format, auto... args) {
   return buffer;
 }
 
-int record(const std::string& out, const std::string& name, double timeout) {
+int record(const std::string& out, const std::string& name, double timeout,
+           const std::string& script, const sim::ScriptSpeeds& speeds) {
   LcmNode node(name, resolveLcmUrl(""));
+  const auto segments = sim::parseDriveScript(script, speeds);
   std::vector<std::string> lines;
   bool stopping = false;
+  std::int64_t start_utime = -1;
+  // Tick k is all in once its POSE_TRUTH is: the drive for it goes out only then.
+  auto answer = [&](const pose2d_t& m) {
+    if (start_utime < 0) start_utime = m.utime;
+    const double elapsed = 1e-6 * static_cast<double>(m.utime - start_utime);
+    const sim::DriveCommand c = sim::scriptCommandOver(segments, elapsed, 0.1);
+    drive_command_t drive{};
+    drive.utime = m.utime;
+    drive.tick = m.tick;
+    drive.linear = c.linear;
+    drive.angular = c.angular;
+    node.publish("DRIVE", drive);
+  };
   auto pose = [&](const std::string& channel) {
     node.subscribe<pose2d_t>(channel, [&, channel](const pose2d_t& m) {
       lines.push_back(fmt("%s %lld %lld %.17g %.17g %.17g %.17g %.17g", channel.c_str(),
                           static_cast<long long>(m.tick), static_cast<long long>(m.utime), m.x, m.y,
                           m.theta, m.v, m.omega));
+      if (channel == "POSE_TRUTH") answer(m);
     });
   };
   pose("POSE_TRUTH");
@@ -148,18 +172,23 @@ int compare(const std::string& a_path, const std::string& b_path, int min_events
 int main(int argc, char** argv) {
   CLI::App app{"Records a simulator run over LCM, or compares two recordings."};
   app.require_subcommand(1);
-  std::string out, name = "sim-recorder", a, b;
+  std::string out, name = "sim-recorder", a, b, script;
+  sim::ScriptSpeeds speeds;
   double timeout = 60;
   int min_events = 1;
   auto* rec = app.add_subcommand("record", "record one run");
   rec->add_option("--out", out, "log file")->required();
   rec->add_option("--name", name, "node name in HEARTBEAT");
   rec->add_option("--timeout", timeout, "wall seconds before giving up");
+  rec->add_option("--script", script, "the drive script (marblebot-smoke-drive's syntax)")
+      ->required();
+  rec->add_option("--speed", speeds.linear, "m/s for forward/back");
+  rec->add_option("--turn-rate", speeds.angular, "rad/s for turns");
   auto* cmp = app.add_subcommand("compare", "compare two logs");
   cmp->add_option("a", a)->required();
   cmp->add_option("b", b)->required();
   cmp->add_option("--min-events", min_events, "marble events the run must have");
   return runMain("sim_recorder", app, argc, argv, [&] {
-    return rec->parsed() ? record(out, name, timeout) : compare(a, b, min_events);
+    return rec->parsed() ? record(out, name, timeout, script, speeds) : compare(a, b, min_events);
   });
 }
