@@ -12,6 +12,11 @@ bin="${BUILD_DIR:-$root/build}/bin"
 if [ "$(id -u)" -ne 0 ] || ! unshare -n true 2> /dev/null; then
   echo "SKIPPED: needs root to make network namespaces and a veth pair"; exit 77
 fi
+# netns-run's PID namespace keeps the machine's /proc: this script reads /proc/PID of the
+# processes it started, so it runs with a /proc of its own PID namespace (a private mount).
+if [ "$(id -u)" -eq 0 ] && [ -z "${MARBLEBOT_OWN_PROC:-}" ] && unshare --mount true 2> /dev/null; then
+  MARBLEBOT_OWN_PROC=1 exec unshare --mount --mount-proc "$0" "$@"
+fi
 rm -rf "$out"; mkdir -p "$out"
 fail() { echo "FAIL: $*"; exit 1; }
 # The sim's namespace, held open by a process that only waits (killed at the end); it

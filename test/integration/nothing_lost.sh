@@ -38,7 +38,8 @@ for c in sorted(published):
     print(f"{c:<16}{p:>10}{l:>10}{kept:>8.2f}%")
     if kept < need or l > p:
         bad.append(f"{c}: {l} of {p}")
-extra = sorted(set(logged) - set(published) - {"PROBE_PING"})
+# PROBE_PING: launch's check that the logger records; LCM_SELF_TEST: liblcm's own, on opening udpm.
+extra = sorted(set(logged) - set(published) - {"PROBE_PING", "LCM_SELF_TEST"})
 if extra:
     bad.append("logged but published by no node: " + ", ".join(extra))
 if bad:

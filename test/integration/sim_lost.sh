@@ -3,9 +3,14 @@
 # started beside it; once the run reaches t = 3 s the sim gets SIGKILL. Every node must
 # notice (its HEARTBEAT says waiting_for_sim, from LcmNode::watchSim: no HEARTBEAT or
 # SIM_STATUS of the sim for 3 s), wait without a busy loop (CPU over a 3 s window, from
-# /proc, under 5 % of a core each), and stop at SIGINT (launch stops them: none may need
+# /proc, under 5 % of a core each), and stop when asked (launch sends SIGINT: none may need
 # SIGTERM or SIGKILL).
 set -uo pipefail
+# netns-run's PID namespace keeps the machine's /proc: this script reads /proc/PID of the
+# processes it started, so it runs with a /proc of its own PID namespace (a private mount).
+if [ "$(id -u)" -eq 0 ] && [ -z "${MARBLEBOT_OWN_PROC:-}" ] && unshare --mount true 2> /dev/null; then
+  MARBLEBOT_OWN_PROC=1 exec unshare --mount --mount-proc "$0" "$@"
+fi
 root="$1"; check="$2"; out="$3"; world="$4"
 bin="${BUILD_DIR:-$root/build}/bin"
 rm -rf "$out"; mkdir -p "$out"
@@ -39,7 +44,7 @@ while read -r name pid; do
 done < "$dir/pids"
 [ $busy -eq 0 ] || fail "a node busy-waits without the sim"
 start=$SECONDS
-kill -INT $launch
+kill -TERM $launch  # (a background job ignores SIGINT: launch traps TERM alike)
 wait $launch
 trap - EXIT
 cat "$out/launch.txt"

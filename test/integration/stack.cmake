@@ -44,7 +44,7 @@ if(TARGET log_check)
   # Nothing lost: what each node published against what lcm-logger recorded.
   marblebot_integration_test(integration.stack_nothing_lost TIMEOUT 150 COMMAND
     ${HERE}/nothing_lost.sh ${CMAKE_SOURCE_DIR} ${CHECK} ${STACK_OUT}/nothing_lost
-    ${WORLDS}/smallworld.yaml)
+    ${WORLDS}/fiveroom.yaml)
   # Across machines: the sim in its own network namespace, over a veth pair, ttl=1.
   marblebot_integration_test(integration.stack_netns_split TIMEOUT 150 COMMAND
     ${HERE}/netns_split.sh ${CMAKE_SOURCE_DIR} ${WORLDS}/smallworld.yaml ${STACK_OUT}/netns_split)
