@@ -31,6 +31,7 @@
 #include "common/latest_input.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/log_limit.h"
 #include "common/world.h"
 #include "planning/mission.h"
 #include "planning/path_planner.h"
@@ -106,7 +107,8 @@ class PlannerNode {
                               {"rooms_given_up", s.rooms_given_up},
                               {"distance", s.distance},
                               {"sim_time", last_utime_ * 1e-6},
-                              {"last_tick", last_tick_}};
+                              {"last_tick", last_tick_},
+                              {"perception_silences", silence_log_.total()}};
     node_.publishHeartbeat();  // the final counts, before the summary that counts it
     summary["lcm"] = nlohmann::json::parse(node_.summaryJson());
     std::cout << summary.dump() << std::endl;
@@ -255,11 +257,11 @@ class PlannerNode {
                         m.utime - last_marbles_utime_ > options_.marbles_timeout * 1e6;
     if (silent != perception_silent_) {
       perception_silent_ = silent;
-      if (silent) {
+      // A loaded machine makes short silences; the first few and then every 20th.
+      if (silent && silence_log_.count()) {
         mb::logWarn("t = ", m.utime * 1e-6, " s: no MARBLES for ", options_.marbles_timeout,
-                    " s of sim time: stopping until perception is back");
-      } else {
-        mb::logInfo("t = ", m.utime * 1e-6, " s: MARBLES again: the mission goes on");
+                    " s of sim time: stopping until perception is back (",
+                    silence_log_.total(), " times so far)");
       }
     }
     return silent;
@@ -358,6 +360,7 @@ class PlannerNode {
   std::optional<mb::sim_status_t> sim_status_;
   std::int64_t last_marbles_utime_ = -1;
   bool perception_silent_ = false;
+  mb::LogLimit silence_log_{5, 20};
   bool quit_sent_ = false;
   int drops_logged_ = 0;
 };
