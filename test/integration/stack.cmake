@@ -18,10 +18,12 @@ if(TARGET log_check)
   # Realtime end to end: the sim paces at 4x the wall clock, no lockstep to hide latency.
   marblebot_integration_test(integration.mission_realtime_smallworld TIMEOUT 120 COMMAND
     ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/realtime_smallworld
-    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 300)
+    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 300
+    --without logger)
   marblebot_integration_test(integration.mission_realtime_fiveroom TIMEOUT 240 COMMAND
     ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/realtime_fiveroom
-    ${WORLDS}/fiveroom.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 600)
+    ${WORLDS}/fiveroom.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 600
+    --without logger)
   # Faults: a node killed mid-run (the robot stops, launch restarts it, the mission goes
   # on), the sim killed (every node notices and waits without a busy loop), the planner
   # restarted (it resumes), 5 % of received messages lost (no netem here: LcmNode's
@@ -40,7 +42,8 @@ if(TARGET log_check)
     ${WORLDS}/fiveroom.yaml 50)
   marblebot_integration_test(integration.fault_loss_realtime TIMEOUT 150 COMMAND
     ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/loss
-    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 300)
+    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 300
+    --without logger)
   # Nothing lost: what each node published against what lcm-logger recorded.
   marblebot_integration_test(integration.stack_nothing_lost TIMEOUT 150 COMMAND
     ${HERE}/nothing_lost.sh ${CMAKE_SOURCE_DIR} ${CHECK} ${STACK_OUT}/nothing_lost

@@ -124,6 +124,28 @@ TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
   EXPECT_TRUE(run.steps.back().goal.kind == GoalKind::kNone) << "stops at the end";
 }
 
+// A restarted planner (--resume): what perception's map already knows counts as seen.
+TEST_F(SmallWorld, AResumedMissionTakesRoomsTheMapCoversAsSearched) {
+  Mission fresh(rooms, *planner, MissionConfig{});
+  const Trace first = drive(fresh, world.robot_start, 20000);
+  Mission resumed(rooms, *planner, MissionConfig{});
+  // Every free cell mapped: both rooms were covered before the restart.
+  const double seen = resumed.resume([](const Vec2&) { return true; }, 1, 1);
+  EXPECT_DOUBLE_EQ(seen, 1.0);
+  EXPECT_EQ(resumed.status().marbles_collected, 1);
+  const Trace run = drive(resumed, world.robot_start, 200);
+  ASSERT_TRUE(resumed.ended());
+  EXPECT_EQ(resumed.status().end_reason, "all_rooms_searched");
+  EXPECT_TRUE(anyLine(run.log, "seen before its turn"));
+  // Only the second of plan_wait (10 ticks) before it starts, and then nothing to search.
+  EXPECT_LE(run.ticks, 12) << "the resumed mission drove the search again";
+  EXPECT_LT(run.ticks, first.ticks);
+  // Nothing mapped: the search is done again from the start.
+  Mission blind(rooms, *planner, MissionConfig{});
+  EXPECT_DOUBLE_EQ(blind.resume([](const Vec2&) { return false; }, 0, -1), 0.0);
+  EXPECT_GT(drive(blind, world.robot_start, 20000).ticks, first.ticks / 2);
+}
+
 TEST_F(SmallWorld, WaitsForTheRoomPlanThenFollowsIt) {
   MissionConfig config;
   config.plan_wait = 5.0;
