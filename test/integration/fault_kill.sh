@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # fault_kill.sh ROOT CHECK OUT WORLD NODE KILL_AT CHANNEL MAX_STOP
 # The whole stack through tools/launch in realtime at 4x with --respawn 2; once the run
-# reaches KILL_AT s of simulation time (a POSE_TRUTH says so), NODE gets SIGKILL. Then:
+# reaches KILL_AT s of simulation time with the robot driving at >= 0.3 m/s (a POSE_TRUTH
+# says so), NODE gets SIGKILL. Then:
 #  - launch restarts it (its log says so) and the mission still collects every marble;
 #  - in the silence of CHANNEL (NODE's output the robot depends on: DRIVE for control,
 #    MARBLES for perception), the robot was at rest within MAX_STOP s of simulation time
@@ -19,7 +20,7 @@ fail() { echo "FAIL: $*"; exit 1; }
   --respawn 2 --respawn-delay 1 --logs "$out" --max-sim-time 400 > "$out/launch.txt" 2>&1 &
 launch=$!
 trap 'kill -TERM $launch 2> /dev/null; wait $launch 2> /dev/null' EXIT
-"$check" wait-sim-time "$kill_at" --timeout 120 || fail "the run never reached t = $kill_at s"
+"$check" wait-sim-time "$kill_at" --min-speed 0.3 --timeout 120 || fail "the run never reached t = $kill_at s"
 dir="$(ls -d "$out"/*/ | head -1)"
 victim="$(awk -v n="$node" '$1 == n { p = $2 } END { print p }' "$dir/pids")"
 [ -n "$victim" ] || fail "no pid of $node in $dir/pids"
@@ -47,6 +48,8 @@ print(f"{g['channel']} silent {g['gap']:.2f} s from t = {g['last_before']:.2f} s
       f"{g['v_at_last']:.2f} m/s: at rest after {g['rest_after']:.2f} s (bound {bound:.2f} = "
       f"{max_stop} + ramp {ramp:.2f} + tick 0.1), so the stop was in force after "
       f"<= {g['rest_after'] - ramp:.2f} s")
+if abs(g["v_at_last"]) < 0.1:
+    sys.exit("FAIL: the robot was not moving when the node went silent: nothing to stop")
 if g["gap"] < 1.0:
     sys.exit("FAIL: the silence is shorter than a restart's delay: was the node killed?")
 if g["rest_after"] > bound:

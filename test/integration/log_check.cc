@@ -14,7 +14,8 @@
 //                         speed |v| + 0.17 |w| falling from then until at rest), as JSON,
 //                         simulation seconds after the channel's last message.
 //   wait-sim-time S       live: exits 0 once a POSE_TRUTH with utime >= S seconds arrives
-//                         (1 after --timeout wall seconds): a test's "mid-run".
+//                         (and, with --min-speed V, |v| >= V m/s: the robot under way),
+//                         1 after --timeout wall seconds: a test's "mid-run".
 //   wait-state STATE NODE... live: exits 0 once every NODE's HEARTBEAT has said STATE.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -163,19 +164,23 @@ int gap(const std::string& path, const std::string& channel) {
   return 0;
 }
 
-int waitSimTime(double seconds, double timeout) {
+int waitSimTime(double seconds, double min_speed, double timeout) {
   lcm::LCM lcm(std::getenv("LCM_DEFAULT_URL") ? std::getenv("LCM_DEFAULT_URL") : "");
   if (!lcm.good()) return 1;
   bool reached = false;
   struct Context {
     bool* reached;
     std::int64_t at;
-  } context{&reached, static_cast<std::int64_t>(seconds * 1e6)};
+    double min_speed;
+  } context{&reached, static_cast<std::int64_t>(seconds * 1e6), min_speed};
   lcm.subscribeFunction(
       "POSE_TRUTH",
       +[](const lcm::ReceiveBuffer* buffer, const std::string&, Context* c) {
         marblebot::pose2d_t p{};
-        if (p.decode(buffer->data, 0, buffer->data_size) >= 0 && p.utime >= c->at) *c->reached = true;
+        if (p.decode(buffer->data, 0, buffer->data_size) >= 0 && p.utime >= c->at &&
+            std::fabs(p.v) >= c->min_speed) {
+          *c->reached = true;
+        }
       },
       &context);
   const auto start = std::chrono::steady_clock::now();
@@ -234,10 +239,11 @@ int main(int argc, char** argv) {
   auto* g = app.add_subcommand("gap", "the longest silence of a channel, and the robot in it");
   g->add_option("log", log)->required();
   g->add_option("--channel", channel)->required();
-  double at = 0, timeout = 60;
+  double at = 0, timeout = 60, min_speed = 0;
   auto* w = app.add_subcommand("wait-sim-time", "live: until POSE_TRUTH reaches S seconds");
   w->add_option("seconds", at)->required();
   w->add_option("--timeout", timeout, "wall seconds");
+  w->add_option("--min-speed", min_speed, "m/s the robot must be driving at");
   std::string state;
   std::vector<std::string> nodes;
   auto* ws = app.add_subcommand("wait-state", "live: until every node's HEARTBEAT says STATE");
@@ -246,7 +252,7 @@ int main(int argc, char** argv) {
   ws->add_option("--timeout", timeout, "wall seconds");
   CLI11_PARSE(app, argc, argv);
   if (ws->parsed()) return waitState(state, nodes, timeout);
-  if (w->parsed()) return waitSimTime(at, timeout);
+  if (w->parsed()) return waitSimTime(at, min_speed, timeout);
   if (c->parsed()) return counts(log);
   if (cmp->parsed()) return compare(a, b);
   return gap(log, channel);
