@@ -260,8 +260,8 @@ class PlannerNode {
       // A loaded machine makes short silences; the first few and then every 20th.
       if (silent && silence_log_.count()) {
         mb::logWarn("t = ", m.utime * 1e-6, " s: no MARBLES for ", options_.marbles_timeout,
-                    " s of sim time: stopping until perception is back (",
-                    silence_log_.total(), " times so far)");
+                    " s of sim time: stopping until perception is back (", silence_log_.total(),
+                    " times so far)");
       }
     }
     return silent;

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 

@@ -20,10 +20,10 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <marblebot/heartbeat_t.hpp>
@@ -136,7 +136,8 @@ int gap(const std::string& path, const std::string& channel) {
   }
   const std::int64_t t0 = times[at - 1], t1 = times[at];
   // The earliest pose in the gap from which the robot stays at rest until the gap ends.
-  std::sort(poses.begin(), poses.end(), [](const Pose& x, const Pose& y) { return x.utime < y.utime; });
+  std::sort(poses.begin(), poses.end(),
+            [](const Pose& x, const Pose& y) { return x.utime < y.utime; });
   std::int64_t rest = -1, brake = -1;
   double v_at_t0 = 0.0, last_speed = 1e9;
   for (const Pose& p : poses) {
@@ -150,16 +151,15 @@ int gap(const std::string& path, const std::string& channel) {
     last_speed = speed;
     if (still && rest < 0) rest = p.utime;
   }
-  const nlohmann::json out{{"channel", channel},
-                           {"last_before", t0 * 1e-6},
-                           {"first_after", t1 * 1e-6},
-                           {"gap", (t1 - t0) * 1e-6},
-                           {"v_at_last", v_at_t0},
-                           {"at_rest", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json(rest * 1e-6)},
-                           {"rest_after", rest < 0 ? nlohmann::json(nullptr)
-                                                   : nlohmann::json((rest - t0) * 1e-6)},
-                           {"brake_after", rest < 0 ? nlohmann::json(nullptr)
-                                                    : nlohmann::json((brake - t0) * 1e-6)}};
+  const nlohmann::json out{
+      {"channel", channel},
+      {"last_before", t0 * 1e-6},
+      {"first_after", t1 * 1e-6},
+      {"gap", (t1 - t0) * 1e-6},
+      {"v_at_last", v_at_t0},
+      {"at_rest", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json(rest * 1e-6)},
+      {"rest_after", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json((rest - t0) * 1e-6)},
+      {"brake_after", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json((brake - t0) * 1e-6)}};
   std::printf("%s\n", out.dump().c_str());
   return 0;
 }

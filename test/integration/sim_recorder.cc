@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
 #include <marblebot/image_t.hpp>
 #include <marblebot/laser_scan_t.hpp>
@@ -23,8 +24,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <marblebot/drive_command_t.hpp>
 
 #include "common/cli.h"
 #include "common/lcm_node.h"
