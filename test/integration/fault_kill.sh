@@ -28,7 +28,7 @@ kill -KILL "$victim"
 echo "killed $node (pid $victim) at t >= $kill_at s"
 wait $launch
 status=$?
-trap - EXIT
+trap 'rm -f "$out"/*.lcmlog' EXIT  # a failed run leaves no 40 MB log behind either
 cat "$out/launch.txt"
 grep -q "launch: $node died (exit 137): restart 1 of 2" "$out/launch.txt" || fail "launch did not restart $node"
 [ $status -eq 0 ] || fail "tools/launch exited $status"
