@@ -7,7 +7,8 @@
 #  - in the silence of CHANNEL (NODE's output the robot depends on: DRIVE for control,
 #    MARBLES for perception), the robot was at rest within MAX_STOP s of simulation time
 #    after the channel's last message plus the time the drive's ramp needs to stop it from
-#    its speed then (2 m/s², sim.yaml drive.max_linear_accel) plus a tick (log_check gap,
+#    the fastest it went meanwhile (the command in force drives on until the stop: 2 m/s²
+#    and 6 rad/s², sim.yaml drive.max_*_accel) plus a tick (log_check gap,
 #    from the lcm-logger file; the log is deleted afterwards). So the stop was in force
 #    within MAX_STOP s.
 set -uo pipefail
@@ -42,10 +43,11 @@ import json, sys
 g, max_stop = json.loads(sys.argv[1]), float(sys.argv[2])
 if g["rest_after"] is None:
     sys.exit(f"FAIL: the robot never came to rest in the {g['gap']:.2f} s without {g['channel']}")
-ramp = abs(g["v_at_last"]) / 2.0  # the drive's 2 m/s² deceleration from the speed then
+# the drive's 2 m/s², 6 rad/s² deceleration from the fastest it went in the silence
+ramp = max(g["v_peak"] / 2.0, g["w_peak"] / 6.0)
 bound = max_stop + ramp + 0.1
 print(f"{g['channel']} silent {g['gap']:.2f} s from t = {g['last_before']:.2f} s at "
-      f"{g['v_at_last']:.2f} m/s: at rest after {g['rest_after']:.2f} s (bound {bound:.2f} = "
+      f"{g['v_at_last']:.2f} m/s (then up to {g['v_peak']:.2f} m/s, {g['w_peak']:.2f} rad/s): at rest after {g['rest_after']:.2f} s (bound {bound:.2f} = "
       f"{max_stop} + ramp {ramp:.2f} + tick 0.1), so the stop was in force after "
       f"<= {g['rest_after'] - ramp:.2f} s")
 if abs(g["v_at_last"]) < 0.1:

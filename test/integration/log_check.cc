@@ -140,13 +140,16 @@ int gap(const std::string& path, const std::string& channel) {
             [](const Pose& x, const Pose& y) { return x.utime < y.utime; });
   std::int64_t rest = -1, brake = -1;
   double v_at_t0 = 0.0, last_speed = 1e9;
+  double v_peak = 0.0, w_peak = 0.0;  // the fastest it went in the gap before it was at rest
   for (const Pose& p : poses) {
     if (p.utime <= t0) v_at_t0 = p.v;
     if (p.utime < t0 || p.utime > t1) continue;
     const bool still = std::fabs(p.v) < 0.02 && std::fabs(p.w) < 0.05;
     const double speed = std::fabs(p.v) + 0.17 * std::fabs(p.w);  // 0.17 m: half the track
     // Braking: the start of the run of poses whose speed never rises again.
-    if (rest >= 0 && !still) rest = -1, brake = -1;
+    if (rest >= 0 && !still) rest = -1, brake = -1, v_peak = 0.0, w_peak = 0.0;
+    if (rest < 0)
+      v_peak = std::max(v_peak, std::fabs(p.v)), w_peak = std::max(w_peak, std::fabs(p.w));
     if (rest < 0 && (brake < 0 || speed > last_speed + 1e-3)) brake = p.utime;
     last_speed = speed;
     if (still && rest < 0) rest = p.utime;
@@ -157,6 +160,8 @@ int gap(const std::string& path, const std::string& channel) {
       {"first_after", t1 * 1e-6},
       {"gap", (t1 - t0) * 1e-6},
       {"v_at_last", v_at_t0},
+      {"v_peak", v_peak},
+      {"w_peak", w_peak},
       {"at_rest", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json(rest * 1e-6)},
       {"rest_after", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json((rest - t0) * 1e-6)},
       {"brake_after", rest < 0 ? nlohmann::json(nullptr) : nlohmann::json((brake - t0) * 1e-6)}};
