@@ -17,6 +17,7 @@ get_filename_component(MARBLEBOT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLU
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 include(cmake/LcmTypes.cmake)
+include(cmake/Sanitizers.cmake)
 
 enable_testing()
 include(GoogleTest)

@@ -1,6 +1,7 @@
 # Generates C++ headers and a Java jar from every lcmtypes/marblebot_<type>.lcm.
 # The glob is CONFIGURE_DEPENDS, so a new .lcm file needs no CMake edit; each output
-# depends on its .lcm file, so a changed one regenerates.
+# depends on its .lcm file, so a changed one regenerates. Each C++ header is then hardened
+# against hostile length fields (cmake/LcmHarden.cmake).
 function(marblebot_lcmtypes)
   file(GLOB lcm_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/marblebot_*.lcm)
   set(cpp_dir ${CMAKE_BINARY_DIR}/lcmtypes/cpp)
@@ -17,7 +18,8 @@ function(marblebot_lcmtypes)
       OUTPUT ${hpp} ${java}
       COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${cpp_dir}
               --java --jpath ${java_dir} ${lcm_file}
-      DEPENDS ${lcm_file}
+      COMMAND ${CMAKE_COMMAND} -DFILE=${hpp} -P ${CMAKE_SOURCE_DIR}/cmake/LcmHarden.cmake
+      DEPENDS ${lcm_file} ${CMAKE_SOURCE_DIR}/cmake/LcmHarden.cmake
       COMMENT "lcm-gen ${stem}.lcm"
       VERBATIM)
     list(APPEND hpp_files ${hpp})

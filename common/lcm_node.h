@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,19 @@ inline constexpr int kQueueCapacity = 200;
 // `url` with recv_buf_size=kReceiveBufferBytes added when it is a udpm URL without one.
 std::string withReceiveBuffer(const std::string& url);
 
+// Decodes one message as a node's subscription does: false for bytes that are not a Msg
+// (wrong fingerprint, truncated, a length field the bytes cannot hold), never a throw.
+// The fuzz targets (test/fuzz/) decode through it too.
+template <class Msg>
+bool decodeMessage(const void* data, std::size_t size, Msg& msg) noexcept {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) return false;
+  try {
+    return msg.decode(data, 0, static_cast<int>(size)) >= 0;
+  } catch (...) {  // std::bad_alloc: a decoder must not take a node down with it
+    return false;
+  }
+}
+
 struct NodeCounters {
   std::int64_t messages_in = 0;
   std::int64_t decode_errors = 0;
@@ -64,7 +78,7 @@ class LcmNode {
     auto raw = [this, channel, handler = std::move(handler)](const lcm::ReceiveBuffer* buffer) {
       Msg msg;
       const auto start = Clock::now();
-      const bool ok = msg.decode(buffer->data, 0, buffer->data_size) >= 0;
+      const bool ok = decodeMessage(buffer->data, buffer->data_size, msg);
       timing_.decode_ms += msSince(start);
       if (!ok) {
         noteDecodeError(channel);

@@ -26,10 +26,9 @@ namespace ctl = marblebot::control;
 namespace {
 
 constexpr const char* kName = "marblebot-control";
-
-bool validKind(std::int8_t kind) {
-  return kind >= mb::nav_goal_t::KIND_NONE && kind <= mb::nav_goal_t::KIND_MARBLE;
-}
+// goalProblem and the cast in onGoal rely on nav_goal_t's kinds being GoalKind's values.
+static_assert(mb::nav_goal_t::KIND_NONE == static_cast<int>(ctl::GoalKind::kNone) &&
+              mb::nav_goal_t::KIND_MARBLE == static_cast<int>(ctl::GoalKind::kMarble));
 
 class ControlNode {
  public:
@@ -91,19 +90,16 @@ class ControlNode {
   }
 
   void onPose(const mb::pose2d_t& m) {
-    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta) ||
-        !std::isfinite(m.v) || !std::isfinite(m.omega)) {
-      return drop(config_.channels.pose, "pose is not finite");
+    if (const char* problem = ctl::poseProblem(m.x, m.y, m.theta, m.v, m.omega)) {
+      return drop(config_.channels.pose, problem);
     }
     node_.setSimTime(m.utime);
     if (auto out = loop_.onPose({m.utime, {m.x, m.y, m.theta}, m.v, m.omega})) publish(*out);
   }
 
   void onGoal(const mb::nav_goal_t& m) {
-    if (!validKind(m.kind)) return drop(config_.channels.goal, "unknown kind");
-    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.tolerance) ||
-        m.tolerance < 0.0) {
-      return drop(config_.channels.goal, "position or tolerance is not valid");
+    if (const char* problem = ctl::goalProblem(m.kind, m.x, m.y, m.tolerance)) {
+      return drop(config_.channels.goal, problem);
     }
     ctl::Goal goal;
     goal.utime = m.utime;

@@ -24,5 +24,11 @@ struct Goal {
 
 // Why a scan is unusable, or empty when it is fine (checked before any feature work).
 const char* scanProblem(const Scan& scan);
+// Why a pose (position, heading, velocities) is unusable: not finite. nullptr when fine.
+const char* poseProblem(double x, double y, double theta, double v, double omega);
+// Why a goal is unusable: a kind outside GoalKind, a position or tolerance not finite, a
+// negative tolerance. nullptr when fine. marblebot-control drops (and counts) such
+// messages; its fuzz target (test/fuzz/control_messages_fuzz.cc) checks the same way.
+const char* goalProblem(int kind, double x, double y, double tolerance);
 
 }  // namespace marblebot::control

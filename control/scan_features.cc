@@ -5,6 +5,22 @@
 
 namespace marblebot::control {
 
+const char* poseProblem(double x, double y, double theta, double v, double omega) {
+  const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(theta) &&
+                      std::isfinite(v) && std::isfinite(omega);
+  return finite ? nullptr : "pose is not finite";
+}
+
+const char* goalProblem(int kind, double x, double y, double tolerance) {
+  if (kind < static_cast<int>(GoalKind::kNone) || kind > static_cast<int>(GoalKind::kMarble)) {
+    return "unknown kind";
+  }
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(tolerance) || tolerance < 0.0) {
+    return "position or tolerance is not valid";
+  }
+  return nullptr;
+}
+
 const char* scanProblem(const Scan& scan) {
   if (scan.ranges.empty()) return "no beams";
   if (!std::isfinite(scan.angle_min)) return "angle_min is not finite";

@@ -36,9 +36,24 @@ add_subdirectory(experiments)
 # parts, kept out of their libraries so that a library never links what only its
 # evaluation needs (the simulator, OpenCV). One <part>.cmake per part, file names
 # prefixed by the part (sim_*, control_*, perception_*), so each part adds its own.
-file(GLOB marblebot_tool_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cmake
-     ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cmake)
+# MARBLEBOT_BENCHMARKS=OFF leaves the benchmarks out (the sanitizer trees of tools/sanitize:
+# no test runs them).
+option(MARBLEBOT_BENCHMARKS "build the benchmarks of tools/bench" ON)
+file(GLOB marblebot_tool_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cmake)
+if(MARBLEBOT_BENCHMARKS)
+  file(GLOB marblebot_bench_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cmake)
+  list(APPEND marblebot_tool_parts ${marblebot_bench_parts})
+endif()
 list(SORT marblebot_tool_parts)
 foreach(part ${marblebot_tool_parts})
   include(${part})
 endforeach()
+
+# Bad input on every channel while the stack runs (issue 13, docs/testing.md): the garbage
+# is a plain library (unit tested: none of it decodes), the tool a thin node around it.
+marblebot_library(marblebot_bus_fuzz
+  SOURCES bus_fuzz/garbage.cc
+  DEPS marblebot_lcm_node)
+marblebot_executable(marblebot-bus-fuzz
+  SOURCES bus_fuzz/main.cc
+  DEPS marblebot_bus_fuzz CLI11::CLI11 nlohmann_json::nlohmann_json)

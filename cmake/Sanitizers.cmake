@@ -1,0 +1,33 @@
+# Sanitizer and fuzzing builds (docs/testing.md, "Sanitizers and fuzzing").
+#
+# MARBLEBOT_SANITIZE: a -fsanitize= list for every project target, e.g. "address,undefined"
+#   (build-asan) or "thread" (build-tsan). Errors abort the test that found them
+#   (-fno-sanitize-recover), so a sanitizer finding fails ctest instead of scrolling by.
+# MARBLEBOT_FUZZ: builds the libFuzzer targets of test/fuzz/ (clang only) and registers a
+#   short smoke run of each with ctest (label fuzz). Project code is then compiled with
+#   -fsanitize=fuzzer-no-link so libFuzzer sees its coverage; the unit and integration
+#   tests in the same tree run unchanged.
+set(MARBLEBOT_SANITIZE "" CACHE STRING "-fsanitize= list for every project target (empty: none)")
+option(MARBLEBOT_FUZZ "build the libFuzzer targets of test/fuzz (clang)" OFF)
+
+if(MARBLEBOT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MARBLEBOT_FUZZ needs clang (libFuzzer): configure with "
+                      "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+endif()
+
+set(marblebot_sanitize_flags)
+if(MARBLEBOT_SANITIZE)
+  list(APPEND marblebot_sanitize_flags -fsanitize=${MARBLEBOT_SANITIZE}
+       -fno-sanitize-recover=all -fno-omit-frame-pointer)
+endif()
+if(MARBLEBOT_FUZZ)
+  list(APPEND marblebot_sanitize_flags -fsanitize=fuzzer-no-link)
+endif()
+if(marblebot_sanitize_flags)
+  # Everything built here, project code and its tests alike; system libraries stay as
+  # Debian built them (ASan and UBSan need no instrumented dependencies; TSan would
+  # report inside uninstrumented ones, which is why the TSan tree runs only the parts
+  # that have threads, see tools/sanitize).
+  add_compile_options(${marblebot_sanitize_flags})
+  add_link_options(${marblebot_sanitize_flags})
+endif()

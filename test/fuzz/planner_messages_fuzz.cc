@@ -1,0 +1,93 @@
+// libFuzzer: marblebot-planner's handlers (planning/planner_main.cc) on a sequence of
+// messages on POSE_TRUTH, MARBLES, MARBLE_EVENT, ROOM_PLAN and SCAN, over smallworld: the
+// node's decode (decodeMessage), its checks (finite poses and positions, list lengths) and
+// the Mission on what passes (a ROOM_PLAN of any rooms, marbles anywhere, collections,
+// steps at any pose), as the node runs it outside lockstep.
+#include <marblebot/laser_scan_t.hpp>
+#include <marblebot/marble_event_t.hpp>
+#include <marblebot/marble_list_t.hpp>
+#include <marblebot/pose2d_t.hpp>
+#include <marblebot/room_plan_t.hpp>
+#include <memory>
+
+#include "common/lcm_node.h"
+#include "common/world.h"
+#include "planning/mission.h"
+#include "planning/path_planner.h"
+#include "planning/room_graph.h"
+#include "test/fuzz/fuzz_support.h"
+
+namespace mb = marblebot;
+namespace pl = marblebot::planning;
+
+namespace {
+
+struct Setting {
+  mb::World world;
+  pl::RoomGraph rooms;
+  std::unique_ptr<pl::PathPlanner> planner;
+};
+
+const Setting& setting() {
+  static const Setting s = [] {
+    Setting out{
+        mb::loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/smallworld.yaml"), {}, {}};
+    out.rooms = pl::buildRoomGraph(out.world, pl::RoomGraphOptions{});
+    out.planner = pl::makePathPlanner(out.world.grid, pl::PlannerConfig{});
+    return out;
+  }();
+  return s;
+}
+
+void handle(pl::Mission& mission, int channel, const std::vector<std::uint8_t>& bytes) {
+  switch (channel) {
+    case 0: {
+      mb::pose2d_t m;
+      if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
+      if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) return;
+      (void)mission.step(m.utime, mb::Pose2D{m.x, m.y, m.theta});
+      return;
+    }
+    case 1: {
+      mb::marble_list_t m;
+      if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
+      if (m.nmarbles != static_cast<int>(m.marbles.size())) return;
+      std::vector<pl::MarbleSighting> list;
+      for (const mb::marble_t& x : m.marbles) {
+        if (std::isfinite(x.x) && std::isfinite(x.y)) list.push_back({x.id, mb::Vec2(x.x, x.y)});
+      }
+      mission.onMarbles(m.utime, list);
+      return;
+    }
+    case 2: {
+      mb::marble_event_t m;
+      if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
+      if (!std::isfinite(m.x) || !std::isfinite(m.y) || !m.collected) return;
+      mission.onCollected(mb::Vec2(m.x, m.y), m.remaining);
+      (void)mission.takeLog();
+      return;
+    }
+    case 3: {
+      mb::room_plan_t m;
+      if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
+      if (m.nrooms != static_cast<int>(m.rooms.size())) return;
+      mission.setRoomPlan(m.rooms, m.policy);
+      return;
+    }
+    default: {
+      mb::laser_scan_t m;  // only checked by the node
+      (void)mb::decodeMessage(bytes.data(), bytes.size(), m);
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const Setting& s = setting();
+  pl::Mission mission(s.rooms, *s.planner, pl::MissionConfig{});
+  mb::fuzz::forEachMessage(data, size, 5, [&](int channel, const std::vector<std::uint8_t>& bytes) {
+    handle(mission, channel, bytes);
+  });
+  return 0;
+}
