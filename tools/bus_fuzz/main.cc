@@ -49,7 +49,9 @@ class BusFuzz {
   }
 
   int run() {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(o_.timeout);
+    const Clock::time_point deadline =
+        Clock::now() +
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.timeout));
     if (!waitFor([&] { return allBeatenAfter(Clock::time_point{}); }, deadline)) {
       return report(false, "not every expected node sent a HEARTBEAT");
     }
@@ -96,7 +98,8 @@ class BusFuzz {
       ++sent_kind_[kindName(kind)];
       node_.lcm().handleTimeout(0);  // keep the HEARTBEAT queue short
       // Pacing a load generator on the wall clock (not synchronisation).
-      std::this_thread::sleep_until(start + (i + 1) * period);
+      std::this_thread::sleep_until(
+          start + std::chrono::duration_cast<Clock::duration>((i + 1) * period));
     }
     end_ = Clock::now();
     achieved_rate_ =
