@@ -33,12 +33,50 @@ void OccupancyMap::update(std::size_t cell, double delta) {
   seen_[cell] = 1;
 }
 
+// Liang–Barsky: clips the segment a -> b (cell coordinates) to [0, width] x [0, height];
+// false when it lies outside.
+bool OccupancyMap::clipToMap(Vec2& a, Vec2& b) const {
+  const Vec2 d = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x(), config_.width - a.x(), a.y(), config_.height - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double r = q[i] / p[i];
+    if (p[i] < 0.0) {
+      t0 = std::max(t0, r);
+    } else {
+      t1 = std::min(t1, r);
+    }
+  }
+  if (t0 > t1) return false;
+  const Vec2 start = a;
+  a = start + t0 * d;
+  b = start + t1 * d;
+  return true;
+}
+
 // Walks the cells from `from` to `to` (Amanatides–Woo), clearing all but the last, which
 // is marked occupied when the beam hit something there. The map is a rectangle, so a beam
 // with both ends inside it stays inside: only beams that leave it check each cell.
+// A beam from or to far outside the map (a garbage pose far away, issue 13's fuzzing:
+// 1e155 m) is first clipped to the map's rectangle: the cells it can touch are inside, and
+// the coordinates then fit in an int (converting 1e155 is undefined, and a walk that long
+// would hang the node).
 void OccupancyMap::traceBeam(const Vec2& from, const Vec2& to, bool hit) {
-  const Vec2 a = (from - config_.origin) / config_.resolution;
-  const Vec2 b = (to - config_.origin) / config_.resolution;
+  Vec2 a = (from - config_.origin) / config_.resolution;
+  Vec2 b = (to - config_.origin) / config_.resolution;
+  if (!a.allFinite() || !b.allFinite()) return;
+  const bool end_inside =
+      b.x() >= 0.0 && b.y() >= 0.0 && b.x() < config_.width && b.y() < config_.height;
+  if (!end_inside ||
+      !(a.x() >= 0.0 && a.y() >= 0.0 && a.x() < config_.width && a.y() < config_.height)) {
+    if (!clipToMap(a, b)) return;  // the beam misses the map
+    if (!end_inside) hit = false;  // its end is outside: no cell is marked occupied
+  }
   const int end_col = static_cast<int>(std::floor(b.x()));
   const int end_row = static_cast<int>(std::floor(b.y()));
   GridRay ray(a, b - a, 1.0);

@@ -61,6 +61,7 @@ class OccupancyMap {
   }
   void update(std::size_t cell, double delta);
   void traceBeam(const Vec2& from, const Vec2& to, bool hit);
+  bool clipToMap(Vec2& a, Vec2& b) const;
 
   OccupancyConfig config_;
   std::vector<float> cells_;

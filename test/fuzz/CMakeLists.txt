@@ -32,7 +32,7 @@ endfunction()
 marblebot_fuzz_target(world_yaml SOURCES world_yaml_fuzz.cc DEPS marblebot_common)
 marblebot_fuzz_target(world_image SOURCES world_image_fuzz.cc DEPS marblebot_common)
 marblebot_fuzz_target(world_layout SOURCES world_layout_fuzz.cc DEPS marblebot_common)
-marblebot_fuzz_target(fll SOURCES fll_fuzz.cc DEPS marblebot_control)
+marblebot_fuzz_target(fll SOURCES fll_fuzz.cc DEPS marblebot_control PkgConfig::FUZZYLITE)
 marblebot_fuzz_target(learner_graph SOURCES learner_graph_fuzz.cc DEPS marblebot_learning)
 marblebot_fuzz_target(learner_store SOURCES learner_store_fuzz.cc DEPS marblebot_learning)
 marblebot_fuzz_target(control_messages SOURCES control_messages_fuzz.cc

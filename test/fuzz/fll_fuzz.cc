@@ -1,6 +1,8 @@
 // libFuzzer: a FuzzyLite .fll engine, loaded as marblebot-control loads its engine (the
 // file, FuzzyLite's isReady(), every input and output the controller binds by name), then
 // evaluated once on a few feature values: an engine that loads must also run.
+#include <fl/Headers.h>
+
 #include "control/controller.h"
 #include "control/fuzzy_engine.h"
 #include "test/fuzz/fuzz_support.h"

@@ -24,8 +24,10 @@ namespace marblebot::fuzz {
 inline const std::filesystem::path& scratchDir() {
   static const std::filesystem::path dir = [] {
     const char* base = std::getenv("TMPDIR");
-    std::filesystem::path d = std::filesystem::path(base ? base : "/tmp") /
-                              ("marblebot-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::path d =
+        std::filesystem::path(
+            base ? base : (std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp")) /
+        ("marblebot-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     std::atexit([] {
       std::error_code ignored;

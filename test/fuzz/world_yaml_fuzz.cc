@@ -2,6 +2,7 @@
 // loadWorld. The images it may name are there: map.png (a 12 x 10 room) and rooms.png (its
 // two room labels); anything else it names is missing, which must be an InputError too.
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/world.h"
 #include "test/fuzz/fuzz_support.h"

@@ -89,6 +89,30 @@ TEST(OccupancyMap, BeamsLeavingTheMapTouchOnlyCellsInside) {
     for (int c = 0; c < 20; ++c) EXPECT_FALSE(map.known(c, r)) << c << " " << r;
 }
 
+// A garbage pose far away (found by fuzz_perception_messages: x = 2.7e155 m) touches no
+// cell, and its beams' coordinates are never converted to int unclipped (undefined; UBSan
+// in build-asan), nor walked cell by cell.
+TEST(OccupancyMap, ARobotFarOutsideTouchesNothing) {
+  OccupancyMap map(smallGrid());
+  for (const Pose2D robot : {Pose2D{2.7e155, 0.0, 0.0}, Pose2D{0.0, -1e300, 1.0}}) {
+    map.integrate(makeScan({}, robot), robot);
+  }
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c) ASSERT_FALSE(map.known(c, r)) << c << " " << r;
+}
+
+// A beam that starts outside the map and enters it clears the cells it crosses inside.
+TEST(OccupancyMap, BeamsFromOutsideClearTheCellsInside) {
+  OccupancyMap map(smallGrid());
+  const Pose2D robot{-5.5, 0.05, 0.0};  // 0.5 m west of the map, looking east, open view
+  map.integrate(makeScan({}, robot), robot);
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(-4.95, 0.05), &col, &row));
+  EXPECT_TRUE(map.known(col, row));
+  ASSERT_TRUE(map.cellOf(Vec2(-3.0, 0.05), &col, &row));
+  EXPECT_TRUE(map.known(col, row));
+}
+
 TEST(OccupancyMap, NoReturnBeamsClearToMaxRange) {
   OccupancyMap map(smallGrid());
   const Scan scan = makeScan({}, Pose2D{});
