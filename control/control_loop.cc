@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace marblebot::control {
 namespace {
@@ -10,6 +11,16 @@ constexpr double kMicro = 1e-6;
 
 std::int64_t micros(double seconds) {
   return static_cast<std::int64_t>(std::llround(seconds * 1e6));
+}
+
+// later - earlier, saturated: utimes come from messages, and a garbage one (INT64_MIN,
+// found by fuzz_control_messages) must not overflow (undefined) but read as "very long
+// ago" or "far ahead".
+std::int64_t elapsed(std::int64_t later, std::int64_t earlier) {
+  std::int64_t d = 0;
+  if (!__builtin_sub_overflow(later, earlier, &d)) return d;
+  return later > earlier ? std::numeric_limits<std::int64_t>::max()
+                         : std::numeric_limits<std::int64_t>::min();
 }
 
 }  // namespace
@@ -37,7 +48,7 @@ ControlLoop::ControlLoop(FuzzyController& controller, LoopConfig config)
 
 std::optional<Pose2D> ControlLoop::poseAt(std::int64_t utime) const {
   if (!pose_) return std::nullopt;
-  const double dt = (utime - pose_->utime) * kMicro;
+  const double dt = static_cast<double>(elapsed(utime, pose_->utime)) * kMicro;
   if (dt > config_.pose_max_age) return std::nullopt;
   if (dt <= 0.0) return pose_->pose;
   // Constant-twist prediction across the (usually one-tick) gap between pose and scan.
@@ -61,7 +72,7 @@ DriveOutput ControlLoop::onScan(const Scan& scan) {
     out.mode = Mode::kNoGoal;
     return out;
   }
-  if (scan.utime - goal_->utime > micros(config_.goal_max_age)) {
+  if (elapsed(scan.utime, goal_->utime) > micros(config_.goal_max_age)) {
     out.mode = Mode::kStaleGoal;
     return out;
   }
@@ -80,8 +91,9 @@ std::optional<DriveOutput> ControlLoop::onPose(const TimedPose& pose) {
   pose_ = pose;
   if (!first_pose_utime_) first_pose_utime_ = pose.utime;
   const std::int64_t since = last_scan_utime_ ? *last_scan_utime_ : *first_pose_utime_;
-  if (pose.utime - since <= micros(config_.scan_timeout)) return std::nullopt;
-  if (last_deadman_utime_ && pose.utime - *last_deadman_utime_ < micros(config_.deadman_repeat)) {
+  if (elapsed(pose.utime, since) <= micros(config_.scan_timeout)) return std::nullopt;
+  if (last_deadman_utime_ &&
+      elapsed(pose.utime, *last_deadman_utime_) < micros(config_.deadman_repeat)) {
     return std::nullopt;
   }
   last_deadman_utime_ = pose.utime;

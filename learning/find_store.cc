@@ -43,7 +43,7 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key, const std
 }
 
 int wholeNumber(const nlohmann::json& j, const std::string& path, const std::string& field) {
-  if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > 1000000000) {
+  if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > kStoreMaxCount) {
     corrupt(path, field, "not a whole number ≥ 0");
   }
   return j.get<int>();

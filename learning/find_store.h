@@ -18,6 +18,9 @@
 
 namespace marblebot::learning {
 
+// The largest count (marbles, finds) a store holds: a bigger one makes the file corrupt.
+inline constexpr int kStoreMaxCount = 1000000000;
+
 struct RunRecord {
   std::map<int, int> finds;   // room label -> marbles collected there
   std::vector<double> times;  // s of sim time of each collection, in order

@@ -5,6 +5,9 @@
 namespace marblebot::learning {
 
 bool RunTracker::offer(const MarbleEvent& event) {
+  // A count the store cannot hold would make the saved store corrupt, refused at the next
+  // start (found by fuzz_learner_messages: total = 2^31 - 1): such an event is garbage.
+  if (event.total > kStoreMaxCount || event.remaining > kStoreMaxCount) return false;
   if (event.total > 0) run_.total = event.total;
   if (!event.collected || !seen_.insert(event.id).second) return false;
   const double t = event.utime * 1e-6;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "test/control/engine_file.h"
@@ -73,6 +74,19 @@ TEST_F(LoopFixture, StaleGoalStopsAndAFreshOneDrivesAgain) {
   }
   loop.onGoal(goalAt(15 * kTick));
   EXPECT_EQ(loop.onScan(scanAt(15)).mode, Mode::kDriving);
+}
+
+// utimes come from messages: the extremes (found by fuzz_control_messages) read as a goal
+// from very long ago, a pose from far ahead, without overflowing the differences.
+TEST_F(LoopFixture, ExtremeUtimesAreStaleNotOverflowing) {
+  constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  loop.onGoal(goalAt(kMin));
+  loop.onPose(poseAt(kMax));
+  EXPECT_EQ(loop.onScan(scanAt(0)).mode, Mode::kStaleGoal);
+  loop.onGoal(goalAt(0));
+  EXPECT_NE(loop.onScan(scanAt(0)).mode, Mode::kDriving);  // the pose is from far ahead
+  (void)loop.onPose(poseAt(kMin));  // the deadman's differences too (UBSan, build-asan)
 }
 
 TEST_F(LoopFixture, NoPoseStops) {

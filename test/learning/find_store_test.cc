@@ -139,6 +139,24 @@ TEST(FindStore, UnreadableStoreIsRefused) {
   }
 }
 
+// A MARBLE_EVENT whose counts a store cannot hold is ignored, so the store the learner
+// saves always loads again (found by fuzz_learner_messages: total = 2^31 - 1 was kept,
+// and the next start refused the store).
+TEST(RunTracker, CountsBeyondTheStoreAreIgnoredAndTheSavedStoreLoads) {
+  ml::RunTracker tracker([](double, double) { return 1; });
+  EXPECT_FALSE(tracker.offer({1000000, 0, 0.0, 0.0, 1, true, 0, 2147483647}));
+  EXPECT_FALSE(tracker.offer({1000000, 1, 0.0, 0.0, 1, true, 2147483647, 2}));
+  EXPECT_TRUE(tracker.offer({2000000, 2, 0.0, 0.0, 1, true, 1, 2}));
+  EXPECT_EQ(tracker.record().total, 2);
+  const fs::path dir = fs::temp_directory_path() / ("run_tracker_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ml::FindStore store;
+  store.addRun("w", tracker.record());
+  store.save((dir / "finds.json").string());
+  EXPECT_EQ(ml::FindStore::load((dir / "finds.json").string()).runs("w").size(), 1u);
+  fs::remove_all(dir);
+}
+
 TEST(RoomProbabilities, UniformPriorThenAreaNormalisedFinds) {
   const std::map<int, double> areas = {{1, 100.0}, {2, 300.0}};
   // No finds: the density is uniform over the floor, so every room alike.
