@@ -21,7 +21,14 @@ GridMap::GridMap(int width, int height, double resolution, Vec2 origin, std::vec
 Pixel GridMap::worldToPixel(const Vec2& world) const {
   const double u = (world.x() - origin_.x()) / resolution_;
   const double v = (world.y() - origin_.y()) / resolution_;
-  return {static_cast<int>(std::floor(u)), height_ - 1 - static_cast<int>(std::floor(v))};
+  // A point far outside (a garbage position from a message: -6e263 m, found by
+  // fuzz_learner_messages) or not finite maps to a pixel far outside, never through an
+  // int conversion that overflows (undefined). 2^30 px is beyond any map.
+  constexpr double kFar = 1 << 30;
+  const auto index = [&](double t) {
+    return static_cast<int>(std::isnan(t) ? -kFar : std::clamp(std::floor(t), -kFar, kFar));
+  };
+  return {index(u), height_ - 1 - index(v)};
 }
 
 Vec2 GridMap::pixelCentre(Pixel p) const {

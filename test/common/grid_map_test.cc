@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "common/clearance.h"
 
 namespace marblebot {
@@ -37,6 +39,20 @@ TEST(GridMap, OutsideTheImageIsWall) {
   EXPECT_TRUE(map.isOccupied(Vec2{5.0, 0.0}));
   EXPECT_TRUE(map.isOccupied(Vec2{0.0, -0.76}));
   EXPECT_EQ(map.countCells(Cell::kOccupied), 1u);
+}
+
+// Points far outside or not finite (garbage positions from messages; found by
+// fuzz_learner_messages at -6e263 m) are walls, and map to pixels without an overflowing
+// conversion (UBSan in build-asan).
+TEST(GridMap, FarOutsideAndNotFiniteAreWall) {
+  const GridMap map = smallMap();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec2 p : {Vec2{-6e263, 0.0}, Vec2{0.0, 1e300}, Vec2{nan, 0.0}, Vec2{0.0, nan},
+                       Vec2{std::numeric_limits<double>::infinity(), 0.0}}) {
+    EXPECT_TRUE(map.isOccupied(p)) << p.transpose();
+    const Pixel px = map.worldToPixel(p);
+    EXPECT_FALSE(px.col >= 0 && px.col < 4 && px.row >= 0 && px.row < 3) << p.transpose();
+  }
 }
 
 TEST(Clearance, MeasuresDistanceToTheNearestWallEdge) {

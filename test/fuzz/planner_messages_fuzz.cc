@@ -85,7 +85,9 @@ void handle(pl::Mission& mission, int channel, const std::vector<std::uint8_t>& 
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const Setting& s = setting();
-  pl::Mission mission(s.rooms, *s.planner, pl::MissionConfig{});
+  // A copy of one mission made once: building one (viewpoints, coverage) is the slow part.
+  static const pl::Mission fresh(s.rooms, *s.planner, pl::MissionConfig{});
+  pl::Mission mission(fresh);
   mb::fuzz::forEachMessage(data, size, 5, [&](int channel, const std::vector<std::uint8_t>& bytes) {
     handle(mission, channel, bytes);
   });
