@@ -7,6 +7,7 @@
 // channels it subscribes to. Prints one JSON object; exit 0 when every node counted all
 // of them, 1 otherwise (a node silent, or a count off).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -57,10 +58,14 @@ class BusFuzz {
     }
     for (const auto& n : o_.expect) before_[n] = beats_[n].msg.decode_errors;
     send();
-    // A HEARTBEAT received 0.2 s after the last message was sent after every fuzz message
-    // reached the node (loopback delivers in microseconds; it is the node's 1 Hz beat).
+    // Every message reached the nodes within microseconds (loopback), but a node busy in
+    // a long step (the planner planning for 2 s on bigworld) counts what waits in its
+    // queue only after it: wait, up to 10 s, until each node's HEARTBEAT sent after the
+    // end counts them all (or says the node is stopping).
     const auto settled = end_ + std::chrono::milliseconds(200);
+    const auto patience = std::min(deadline, end_ + std::chrono::seconds(10));
     const bool heard = waitFor([&] { return allBeatenAfter(settled); }, deadline);
+    if (heard) waitFor([&] { return allCounted(); }, patience);
     return report(heard, heard ? "" : "a node sent no HEARTBEAT after the fuzzing");
   }
 
@@ -84,6 +89,22 @@ class BusFuzz {
     return true;
   }
 
+  std::int64_t expectedFor(const std::string& node) {
+    std::int64_t expected = 0;
+    for (const auto& channel : listenedChannels(node)) expected += sent_[channel];
+    return expected;
+  }
+
+  bool allCounted() {
+    for (const auto& n : o_.expect) {
+      const heartbeat_t& beat = beats_[n].msg;
+      if (beat.state != "stopping" && beat.decode_errors - before_[n] < expectedFor(n)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
   void send() {
     const auto& table = channels();
     const auto period = std::chrono::duration<double>(1.0 / o_.rate);
@@ -98,8 +119,8 @@ class BusFuzz {
       ++sent_kind_[kindName(kind)];
       node_.lcm().handleTimeout(0);  // keep the HEARTBEAT queue short
       // Pacing a load generator on the wall clock (not synchronisation).
-      std::this_thread::sleep_until(
-          start + std::chrono::duration_cast<Clock::duration>((i + 1) * period));
+      std::this_thread::sleep_until(start +
+                                    std::chrono::duration_cast<Clock::duration>((i + 1) * period));
     }
     end_ = Clock::now();
     achieved_rate_ =
@@ -110,8 +131,7 @@ class BusFuzz {
     bool ok = heard;
     nlohmann::json nodes = nlohmann::json::object();
     for (const auto& n : o_.expect) {
-      std::int64_t expected = 0;
-      for (const auto& channel : listenedChannels(n)) expected += sent_[channel];
+      const std::int64_t expected = expectedFor(n);
       const auto it = beats_.find(n);
       const std::int64_t counted =
           it == beats_.end() ? -1 : it->second.msg.decode_errors - before_[n];
