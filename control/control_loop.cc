@@ -49,7 +49,9 @@ ControlLoop::ControlLoop(FuzzyController& controller, LoopConfig config)
 std::optional<Pose2D> ControlLoop::poseAt(std::int64_t utime) const {
   if (!pose_) return std::nullopt;
   const double dt = static_cast<double>(elapsed(utime, pose_->utime)) * kMicro;
-  if (dt > config_.pose_max_age) return std::nullopt;
+  // A pose as far ahead of the scan as the oldest one allowed is behind it is no better:
+  // the two do not belong together (a garbage utime, or a scan long delayed).
+  if (dt > config_.pose_max_age || dt < -config_.pose_max_age) return std::nullopt;
   if (dt <= 0.0) return pose_->pose;
   // Constant-twist prediction across the (usually one-tick) gap between pose and scan.
   Pose2D p = pose_->pose;
