@@ -48,7 +48,7 @@ TEST(GridMap, FarOutsideAndNotFiniteAreWall) {
   const GridMap map = smallMap();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Vec2& p : {Vec2{-6e263, 0.0}, Vec2{0.0, 1e300}, Vec2{nan, 0.0}, Vec2{0.0, nan},
-                       Vec2{std::numeric_limits<double>::infinity(), 0.0}}) {
+                        Vec2{std::numeric_limits<double>::infinity(), 0.0}}) {
     EXPECT_TRUE(map.isOccupied(p)) << p.transpose();
     const Pixel px = map.worldToPixel(p);
     EXPECT_FALSE(px.col >= 0 && px.col < 4 && px.row >= 0 && px.row < 3) << p.transpose();
