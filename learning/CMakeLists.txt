@@ -6,6 +6,11 @@ marblebot_library(marblebot_learning
   DEPS marblebot_planning marblebot_core nlohmann_json::nlohmann_json)
 
 # The node and `solve`: one executable.
+# The node's message conversion, shared with its fuzz target (test/fuzz).
+marblebot_library(marblebot_learning_messages
+  SOURCES event_message.cc
+  DEPS marblebot_learning marblebot_lcm_node)
+
 marblebot_executable(marblebot-learner
   SOURCES learner_main.cc learner_node.cc
-  DEPS marblebot_learning marblebot_lcm_node CLI11::CLI11)
+  DEPS marblebot_learning_messages CLI11::CLI11)

@@ -18,6 +18,7 @@
 #include "common/lcm_node.h"
 #include "common/log.h"
 #include "common/world.h"
+#include "learning/event_message.h"
 #include "learning/find_store.h"
 #include "learning/run_tracker.h"
 #include "learning/world_graph.h"
@@ -139,16 +140,16 @@ class LearnerNode {
   }
 
   void onEvent(const marble_event_t& m) {
-    if (m.id < 0 || m.total < 0 || m.remaining < 0 || !std::isfinite(m.x) || !std::isfinite(m.y)) {
+    const auto event = eventFromMessage(m);
+    if (!event) {
       node_.countDropped();
       if (++drops_logged_ <= 5)
         logWarn("dropped a message on MARBLE_EVENT: id, counts or position out of range");
       return;
     }
     last_utime_ = std::max(last_utime_, m.utime);
-    MarbleEvent e{m.utime, m.id, m.x, m.y, m.room, m.collected != 0, m.remaining, m.total};
     if (recorded_) return;  // the run is in the store already
-    tracker_.offer(e);
+    tracker_.offer(*event);
   }
 
   // The run goes into the store once its mission has ended (a crash before loses it).

@@ -7,6 +7,11 @@ marblebot_library(marblebot_perception
           marble_fusion.cc occupancy_map.cc scan_noise.cc pipeline.cc sensor_pairing.cc
   DEPS marblebot_common PkgConfig::EIGEN3 PkgConfig::OPENCV PkgConfig::YAMLCPP)
 
+# The node's message conversions, shared with its fuzz target (test/fuzz).
+marblebot_library(marblebot_perception_messages
+  SOURCES frame_message.cc
+  DEPS marblebot_perception marblebot_lcm_node)
+
 marblebot_executable(marblebot-perception
   SOURCES perception_main.cc
-  DEPS marblebot_perception marblebot_lcm_node CLI11::CLI11)
+  DEPS marblebot_perception_messages CLI11::CLI11)

@@ -19,8 +19,10 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/pose_message.h"
 #include "common/scan_message.h"
 #include "common/world.h"
+#include "perception/frame_message.h"
 #include "perception/pipeline.h"
 #include "perception/sensor_pairing.h"
 
@@ -28,21 +30,6 @@ namespace {
 
 using namespace marblebot;
 using namespace marblebot::perception;
-
-CameraFrame toFrame(const image_t& msg) {
-  CameraFrame f;
-  f.width = msg.width;
-  f.height = msg.height;
-  f.row_stride = msg.row_stride;
-  f.fx = msg.fx;
-  f.fy = msg.fy;
-  f.cx = msg.cx;
-  f.cy = msg.cy;
-  f.mount_x = msg.mount_x;
-  f.mount_height = msg.mount_height;
-  f.rgb = reinterpret_cast<const std::uint8_t*>(msg.data.data());
-  return f;
-}
 
 marble_t toMessage(int id, const Vec2& world, const Pose2D& robot, double radius, double confidence,
                    std::int8_t source) {
@@ -119,10 +106,9 @@ class PerceptionNode {
   }
 
   void onPose(const pose2d_t& m) {
-    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
-      return drop(pose_channel_, "not_finite", "x/y/theta: not finite");
-    }
-    pairing_.addPose(m.tick, Pose2D{m.x, m.y, m.theta});
+    const auto pose = poseFromMessage(m);
+    if (!pose) return drop(pose_channel_, "not_finite", "x/y/theta: not finite");
+    pairing_.addPose(m.tick, *pose);
     act();
   }
 
@@ -141,7 +127,8 @@ class PerceptionNode {
   }
 
   void onImage(const image_t& m) {
-    if (auto problem = checkFrame(toFrame(m), m.pixel_format, m.data.size(), pipeline_.config())) {
+    if (auto problem =
+            checkFrame(frameFromMessage(m), m.pixel_format, m.data.size(), pipeline_.config())) {
       return drop("CAMERA", problem->kind, problem->why);
     }
     node_.ledger().received("CAMERA", m.tick);
@@ -210,7 +197,7 @@ class PerceptionNode {
   }
 
   void handleFrame(const image_t& m, const Pose2D& pose) {
-    const auto marbles = pipeline_.processFrame(m.tick, toFrame(m), pose);
+    const auto marbles = pipeline_.processFrame(m.tick, frameFromMessage(m), pose);
     marble_list_t out;
     out.utime = m.utime;
     out.tick = m.tick;

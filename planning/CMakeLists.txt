@@ -26,7 +26,11 @@ if(TARGET marblebot_planning)
   marblebot_library(marblebot_mission
     SOURCES coverage.cc viewpoints.cc mission.cc
     DEPS marblebot_planning marblebot_common PkgConfig::OPENCV)
+  # The node's message conversions, shared with its fuzz target (test/fuzz).
+  marblebot_library(marblebot_mission_messages
+    SOURCES mission_messages.cc
+    DEPS marblebot_mission marblebot_lcm_node)
   marblebot_executable(marblebot-planner
     SOURCES planner_main.cc
-    DEPS marblebot_mission marblebot_lcm_node nlohmann_json::nlohmann_json CLI11::CLI11)
+    DEPS marblebot_mission_messages nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()

@@ -32,8 +32,10 @@
 #include "common/lcm_node.h"
 #include "common/log.h"
 #include "common/log_limit.h"
+#include "common/pose_message.h"
 #include "common/world.h"
 #include "planning/mission.h"
+#include "planning/mission_messages.h"
 #include "planning/path_planner.h"
 #include "planning/room_graph.h"
 
@@ -130,9 +132,7 @@ class PlannerNode {
   }
 
   void onPose(const mb::pose2d_t& m) {
-    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
-      return drop(options_.pose_channel, "pose is not finite");
-    }
+    if (!mb::poseFromMessage(m)) return drop(options_.pose_channel, "pose is not finite");
     node_.ledger().received(options_.pose_channel, m.tick);
     if (options_.realtime) {
       if (latest_pose_.offer(m)) node_.ledger().skipped(options_.pose_channel, "superseded");
@@ -174,18 +174,12 @@ class PlannerNode {
 
   void onMarbles(const mb::marble_list_t& m) {
     last_marbles_utime_ = std::max(last_marbles_utime_, m.utime);
-    if (m.nmarbles != static_cast<int>(m.marbles.size())) {
-      return drop("MARBLES", "nmarbles: does not match the list");
+    auto sightings = pl::sightingsFromMessage(m);
+    if (!sightings) return drop("MARBLES", "nmarbles: does not match the list");
+    for (const int id : sightings->not_finite) {
+      drop("MARBLES", "marble " + std::to_string(id) + ": position is not finite");
     }
-    std::vector<pl::MarbleSighting> list;
-    for (const mb::marble_t& x : m.marbles) {
-      if (!std::isfinite(x.x) || !std::isfinite(x.y)) {
-        drop("MARBLES", "marble " + std::to_string(x.id) + ": position is not finite");
-        continue;
-      }
-      // A candidate until both sensors have seen it (docs/perception.md, Fusion).
-      list.push_back({x.id, mb::Vec2(x.x, x.y), x.source == mb::marble_t::SOURCE_FUSED});
-    }
+    std::vector<pl::MarbleSighting> list = std::move(sightings->marbles);
     if (!options_.wait_marbles) {
       mission_.onMarbles(m.utime, list);
       return;
@@ -196,11 +190,11 @@ class PlannerNode {
   }
 
   void onEvent(const mb::marble_event_t& m) {
-    if (!std::isfinite(m.x) || !std::isfinite(m.y)) {
-      return drop("MARBLE_EVENT", "position is not finite");
-    }
-    if (!m.collected) return;
-    mission_.onCollected(mb::Vec2(m.x, m.y), m.remaining);
+    bool bad = false;
+    const auto where = pl::collectedAt(m, &bad);
+    if (bad) return drop("MARBLE_EVENT", "position is not finite");
+    if (!where) return;
+    mission_.onCollected(*where, m.remaining);
     // Now: the last collection ends the mission, and the run, before any further tick,
     // so its MISSION (done) goes out at once, tagged with the last tick answered.
     for (const std::string& line : mission_.takeLog()) {
@@ -210,11 +204,10 @@ class PlannerNode {
   }
 
   void onPlan(const mb::room_plan_t& m) {
-    if (m.nrooms != static_cast<int>(m.rooms.size())) {
-      return drop("ROOM_PLAN", "nrooms: does not match the list");
-    }
+    const auto rooms = pl::roomsFromMessage(m);
+    if (!rooms) return drop("ROOM_PLAN", "nrooms: does not match the list");
     mb::logInfo("ROOM_PLAN from policy '", m.policy, "', ", m.nrooms, " rooms");
-    mission_.setRoomPlan(m.rooms, m.policy);
+    mission_.setRoomPlan(*rooms, m.policy);
   }
 
   // Answers every tick whose inputs are all in, oldest first; older leftovers go.

@@ -38,15 +38,16 @@ marblebot_fuzz_target(learner_store SOURCES learner_store_fuzz.cc DEPS marblebot
 marblebot_fuzz_target(control_messages SOURCES control_messages_fuzz.cc
   DEPS marblebot_control marblebot_lcm_node)
 marblebot_fuzz_target(perception_messages SOURCES perception_messages_fuzz.cc
-  DEPS marblebot_perception marblebot_lcm_node)
+  DEPS marblebot_perception_messages)
 marblebot_fuzz_target(planner_messages SOURCES planner_messages_fuzz.cc
-  DEPS marblebot_mission marblebot_lcm_node)
+  DEPS marblebot_mission_messages)
 marblebot_fuzz_target(learner_messages SOURCES learner_messages_fuzz.cc
-  DEPS marblebot_learning marblebot_lcm_node)
+  DEPS marblebot_learning_messages)
 marblebot_fuzz_target(sim_messages SOURCES sim_messages_fuzz.cc DEPS marblebot_sim marblebot_lcm_node)
 
 # The seeds of corpus/*_messages/ (run once; see message_seeds.cc).
 add_executable(fuzz_message_seeds message_seeds.cc)
 set_target_properties(fuzz_message_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 target_link_libraries(fuzz_message_seeds PRIVATE marblebot::lcmtypes)
+target_include_directories(fuzz_message_seeds PRIVATE ${CMAKE_SOURCE_DIR})
 marblebot_warnings(fuzz_message_seeds)

@@ -1,6 +1,6 @@
 // libFuzzer: marblebot-learner's handlers (learning/learner_node.cc) on a sequence of
 // messages on HEARTBEAT, MISSION and MARBLE_EVENT, over smallworld's rooms: the node's
-// decode (decodeMessage), its checks (ids, counts and position of an event), the
+// decode (decodeMessage), its checks (eventFromMessage), the
 // RunTracker, and when MISSION says done the run recorded as the node records it: added
 // to a store, saved, and loaded back, which must succeed (a store the learner wrote is
 // never refused).
@@ -10,6 +10,7 @@
 
 #include "common/lcm_node.h"
 #include "common/world.h"
+#include "learning/event_message.h"
 #include "learning/find_store.h"
 #include "learning/run_tracker.h"
 #include "planning/room_graph.h"
@@ -67,13 +68,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       default: {
         mb::marble_event_t m;
         if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-        if (m.id < 0 || m.total < 0 || m.remaining < 0 || !std::isfinite(m.x) ||
-            !std::isfinite(m.y)) {
-          return;
-        }
-        if (recorded) return;
-        (void)tracker.offer(
-            {m.utime, m.id, m.x, m.y, m.room, m.collected != 0, m.remaining, m.total});
+        const auto event = ln::eventFromMessage(m);
+        if (!event || recorded) return;
+        (void)tracker.offer(*event);
       }
     }
   });

@@ -18,7 +18,10 @@
 #include <marblebot/pose2d_t.hpp>
 #include <marblebot/room_plan_t.hpp>
 #include <marblebot/sim_control_t.hpp>
+#include <utility>
 #include <vector>
+
+#include "test/support/messages.h"
 
 namespace mb = marblebot;
 
@@ -48,35 +51,22 @@ class Seed {
 };
 
 mb::pose2d_t pose(std::int64_t tick, double x, double y) {
-  mb::pose2d_t m{};
-  m.utime = tick * 100000;
-  m.tick = tick;
-  m.x = x;
-  m.y = y;
-  m.v = 0.3;
-  return m;
+  return mb::test::poseMessage(tick, x, y, 0.3);
 }
 
+// The reference lidar's geometry over `beams` beams: a few beams see nothing (infinity), the
+// others walls 1-4.6 m away.
 mb::laser_scan_t scan(std::int64_t tick, int beams) {
-  mb::laser_scan_t m{};
-  m.utime = tick * 100000;
-  m.tick = tick;
-  m.angle_min = static_cast<float>(-130.0 * M_PI / 180.0);
-  m.angle_increment = static_cast<float>(260.0 * M_PI / 180.0 / (beams - 1));
-  m.range_min = 0.05f;
-  m.range_max = 10.0f;
-  m.mount_x = 0.2f;
-  m.mount_height = 0.3f;
-  m.nranges = beams;
+  std::vector<float> ranges;
   for (int i = 0; i < beams; ++i) {
-    m.ranges.push_back(i % 7 == 0 ? INFINITY : 1.0f + static_cast<float>(i % 13) * 0.3f);
+    ranges.push_back(i % 7 == 0 ? INFINITY : 1.0f + static_cast<float>(i % 13) * 0.3f);
   }
-  return m;
+  return mb::test::scanMessage(tick, std::move(ranges));
 }
 
 mb::image_t frame(std::int64_t tick, int width, int height) {
   mb::image_t m{};
-  m.utime = tick * 100000;
+  m.utime = tick * mb::test::kTickUs;
   m.tick = tick;
   m.width = width;
   m.height = height;

@@ -1,6 +1,6 @@
 // libFuzzer: marblebot-perception's handlers (perception/perception_main.cc) on a sequence
 // of messages on POSE_TRUTH, SCAN, CAMERA and MARBLE_EVENT: the node's decode
-// (decodeMessage), its checks (the finite pose, checkScan, checkFrame), the sensor
+// (decodeMessage), its checks (poseFromMessage, checkScan, checkFrame), the sensor
 // pairing, and the whole Pipeline (lines, lidar and camera marbles, fusion, map) on what
 // the pairing releases, in the node's order. The configuration expects 20-beam sweeps and
 // 16 x 12 frames (a --config can say so), so that whole frames fit in a fuzz input.
@@ -11,7 +11,9 @@
 #include <marblebot/pose2d_t.hpp>
 
 #include "common/lcm_node.h"
+#include "common/pose_message.h"
 #include "common/scan_message.h"
+#include "perception/frame_message.h"
 #include "perception/pipeline.h"
 #include "perception/sensor_pairing.h"
 #include "test/fuzz/fuzz_support.h"
@@ -20,22 +22,6 @@ namespace mb = marblebot;
 namespace pc = marblebot::perception;
 
 namespace {
-
-// As the node's toFrame.
-pc::CameraFrame toFrame(const mb::image_t& msg) {
-  pc::CameraFrame f;
-  f.width = msg.width;
-  f.height = msg.height;
-  f.row_stride = msg.row_stride;
-  f.fx = msg.fx;
-  f.fy = msg.fy;
-  f.cx = msg.cx;
-  f.cy = msg.cy;
-  f.mount_x = msg.mount_x;
-  f.mount_height = msg.mount_height;
-  f.rgb = reinterpret_cast<const std::uint8_t*>(msg.data.data());
-  return f;
-}
 
 pc::PipelineConfig fuzzConfig() {
   pc::PipelineConfig config;
@@ -57,8 +43,9 @@ class Harness {
       case 0: {
         mb::pose2d_t m;
         if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-        if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) return;
-        pairing_.addPose(m.tick, mb::Pose2D{m.x, m.y, m.theta});
+        const auto pose = mb::poseFromMessage(m);
+        if (!pose) return;
+        pairing_.addPose(m.tick, *pose);
         break;
       }
       case 1: {
@@ -73,7 +60,9 @@ class Harness {
       case 2: {
         mb::image_t m;
         if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-        if (pc::checkFrame(toFrame(m), m.pixel_format, m.data.size(), pipeline_.config())) return;
+        if (pc::checkFrame(pc::frameFromMessage(m), m.pixel_format, m.data.size(),
+                           pipeline_.config()))
+          return;
         if (!pairing_.addFrame(m.tick)) return;
         frames_[{pairing_.restarts(), m.tick}] = m;
         break;
@@ -107,7 +96,7 @@ class Harness {
             (void)pipeline_.processScan(e.tick, scans_.at(key), e.pose);
             scans_.erase(key);
           } else {
-            (void)pipeline_.processFrame(e.tick, toFrame(frames_.at(key)), e.pose);
+            (void)pipeline_.processFrame(e.tick, pc::frameFromMessage(frames_.at(key)), e.pose);
             frames_.erase(key);
           }
           break;

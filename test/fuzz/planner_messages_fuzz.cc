@@ -1,6 +1,6 @@
 // libFuzzer: marblebot-planner's handlers (planning/planner_main.cc) on a sequence of
 // messages on POSE_TRUTH, MARBLES, MARBLE_EVENT, ROOM_PLAN and SCAN, over smallworld: the
-// node's decode (decodeMessage), its checks (finite poses and positions, list lengths) and
+// node's decode (decodeMessage), its checks (poseFromMessage, mission_messages.h) and
 // the Mission on what passes (a ROOM_PLAN of any rooms, marbles anywhere, collections,
 // steps at any pose), as the node runs it outside lockstep.
 #include <marblebot/laser_scan_t.hpp>
@@ -11,8 +11,10 @@
 #include <memory>
 
 #include "common/lcm_node.h"
+#include "common/pose_message.h"
 #include "common/world.h"
 #include "planning/mission.h"
+#include "planning/mission_messages.h"
 #include "planning/path_planner.h"
 #include "planning/room_graph.h"
 #include "test/fuzz/fuzz_support.h"
@@ -44,34 +46,33 @@ void handle(pl::Mission& mission, int channel, const std::vector<std::uint8_t>& 
     case 0: {
       mb::pose2d_t m;
       if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-      if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) return;
-      (void)mission.step(m.utime, mb::Pose2D{m.x, m.y, m.theta});
+      const auto pose = mb::poseFromMessage(m);
+      if (!pose) return;
+      (void)mission.step(m.utime, *pose);
       return;
     }
     case 1: {
       mb::marble_list_t m;
       if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-      if (m.nmarbles != static_cast<int>(m.marbles.size())) return;
-      std::vector<pl::MarbleSighting> list;
-      for (const mb::marble_t& x : m.marbles) {
-        if (std::isfinite(x.x) && std::isfinite(x.y)) list.push_back({x.id, mb::Vec2(x.x, x.y)});
-      }
-      mission.onMarbles(m.utime, list);
+      const auto sightings = pl::sightingsFromMessage(m);
+      if (sightings) mission.onMarbles(m.utime, sightings->marbles);
       return;
     }
     case 2: {
       mb::marble_event_t m;
       if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-      if (!std::isfinite(m.x) || !std::isfinite(m.y) || !m.collected) return;
-      mission.onCollected(mb::Vec2(m.x, m.y), m.remaining);
+      bool bad = false;
+      const auto where = pl::collectedAt(m, &bad);
+      if (!where) return;
+      mission.onCollected(*where, m.remaining);
       (void)mission.takeLog();
       return;
     }
     case 3: {
       mb::room_plan_t m;
       if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-      if (m.nrooms != static_cast<int>(m.rooms.size())) return;
-      mission.setRoomPlan(m.rooms, m.policy);
+      const auto rooms = pl::roomsFromMessage(m);
+      if (rooms) mission.setRoomPlan(*rooms, m.policy);
       return;
     }
     default: {

@@ -19,7 +19,7 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "sim/lidar_config.h"
-#include "test/integration/probe_messages.h"
+#include "test/support/messages.h"
 
 namespace {
 
@@ -27,7 +27,7 @@ using namespace marblebot;
 
 laser_scan_t makeScan(std::int64_t tick) {
   // An open room: nothing near.
-  return probe::scanMessage(tick, std::vector<float>(sim::LidarConfig{}.beams, 5.0f));
+  return test::scanMessage(tick, std::vector<float>(sim::LidarConfig{}.beams, 5.0f));
 }
 
 // Spins until `done` or `seconds` of wall time have passed (a bound, not a wait for
@@ -67,7 +67,7 @@ int burst(LcmNode& node, pid_t pid, const std::string& name, int count) {
     goal.utime = tick * 100000;
     goal.tick = tick;
     node.publish("GOAL", goal);
-    node.publish("POSE_TRUTH", probe::poseMessage(tick));
+    node.publish("POSE_TRUTH", test::poseMessage(tick));
     node.publish("SCAN", makeScan(tick));
   }
   kill(pid, SIGCONT);

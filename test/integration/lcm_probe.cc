@@ -12,7 +12,7 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "sim/lidar_config.h"
-#include "test/integration/probe_messages.h"
+#include "test/support/messages.h"
 
 namespace {
 
@@ -23,7 +23,7 @@ laser_scan_t makeScan(int64_t tick) {
   std::vector<float> ranges;
   for (int i = 0; i < marblebot::sim::LidarConfig{}.beams; ++i)
     ranges.push_back(0.5f + 0.01f * static_cast<float>((i + tick) % 100));
-  return marblebot::probe::scanMessage(tick, std::move(ranges));
+  return marblebot::test::scanMessage(tick, std::move(ranges));
 }
 
 bool matches(const laser_scan_t& got) {

@@ -33,14 +33,11 @@
 #include <string>
 #include <vector>
 
+#include "test/support/fnv1a.h"
+
 namespace {
 
-std::uint64_t fnv1a(const void* data, std::size_t size) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
+using marblebot::test::fnv1a;
 
 // Every marblebot type starts with int64 utime, right after LCM's 8-byte fingerprint.
 bool utimeOf(const lcm::LogEvent& e, std::int64_t* utime) {

@@ -23,21 +23,21 @@
 
 #include "common/cli.h"
 #include "common/lcm_node.h"
-#include "test/integration/probe_messages.h"
 #include "test/perception/synthetic.h"
+#include "test/support/messages.h"
 
 namespace {
 
 using namespace marblebot;
 namespace pt = marblebot::perception::testing;
-using probe::poseMessage;
+using test::poseMessage;
 
 const Vec2 kMarble(3.0, 0.3);
 
 laser_scan_t scanMessage(std::int64_t tick, int beams) {
   pt::SyntheticWorld world{{{{4.0, -10}, {4.0, 10}}}, {{kMarble, 0.4899}}};
   // The synthetic scan has the reference lidar's geometry over `beams` beams, as the message.
-  return probe::scanMessage(tick, pt::makeScan(world, Pose2D{}, 0.0, 1, beams).ranges);
+  return test::scanMessage(tick, pt::makeScan(world, Pose2D{}, 0.0, 1, beams).ranges);
 }
 
 image_t imageMessage(std::int64_t tick, int width = 320) {

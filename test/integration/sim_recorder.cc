@@ -28,17 +28,13 @@
 #include "common/cli.h"
 #include "common/lcm_node.h"
 #include "sim/drive_script.h"
+#include "test/support/fnv1a.h"
 
 namespace {
 
 using namespace marblebot;
 
-std::uint64_t fnv1a(const void* data, std::size_t size) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
+using marblebot::test::fnv1a;
 
 std::string fmt(const char* format, auto... args) {
   char buffer[512];

@@ -6,6 +6,7 @@ if(TARGET marblebot-planner AND TARGET marblebot-sim AND TARGET marblebot-percep
   add_executable(log_check log_check.cc)
   target_link_libraries(log_check PRIVATE marblebot::lcmtypes PkgConfig::LCM CLI11::CLI11
                                           nlohmann_json::nlohmann_json)
+  target_include_directories(log_check PRIVATE ${CMAKE_SOURCE_DIR})
   set_target_properties(log_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   marblebot_warnings(log_check)
 endif()

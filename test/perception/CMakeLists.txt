@@ -9,3 +9,6 @@ marblebot_test(perception_eval_tests
   SOURCES perception_scoring_test.cc perception_truth_test.cc scan_noise_test.cc free_space_test.cc
           wall_truth_test.cc
   DEPS marblebot_perception_scoring PkgConfig::YAMLCPP)
+
+# The node's message conversions (perception/frame_message).
+marblebot_test(perception_messages_test SOURCES frame_message_test.cc DEPS marblebot_perception_messages)

@@ -10,6 +10,7 @@ if(TARGET marblebot_mission)
   marblebot_test(mission_test
     SOURCES mission_test.cc mission_coverage_test.cc
     DEPS marblebot_mission)
+  marblebot_test(mission_messages_test SOURCES mission_messages_test.cc DEPS marblebot_mission_messages)
 endif()
 
 # Unit tests of the planners (pure, in-process): model-based planners against the oracle,

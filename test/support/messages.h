@@ -1,6 +1,7 @@
-// The messages the integration probes (lcm_probe, chain_probe, perception_probe) send in
-// place of the simulator: a SCAN with the simulated lidar's geometry and a POSE_TRUTH, both
-// of tick k at the 10 Hz lidar period. Header-only: each probe is one source file.
+// Plausible messages of tick k at the 10 Hz lidar period, for the test tools that stand in
+// for a node: the integration probes (lcm_probe, chain_probe, perception_probe) send them in
+// place of the simulator, and the fuzz targets' seed writer (test/fuzz/message_seeds.cc)
+// starts the fuzzer from them. A SCAN has the simulated lidar's geometry. Header-only.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,7 @@
 
 #include "sim/lidar_config.h"
 
-namespace marblebot::probe {
+namespace marblebot::test {
 
 inline constexpr std::int64_t kTickUs = 100000;  // the lidar period, 0.1 s
 
@@ -35,12 +36,15 @@ inline laser_scan_t scanMessage(std::int64_t tick, std::vector<float> ranges) {
   return scan;
 }
 
-// POSE_TRUTH (or ODOM) of `tick`: the robot at the origin, facing +x, standing.
-inline pose2d_t poseMessage(std::int64_t tick) {
+// POSE_TRUTH (or ODOM) of `tick`: the robot at (x, y), facing +x, driving at `v`.
+inline pose2d_t poseMessage(std::int64_t tick, double x = 0.0, double y = 0.0, double v = 0.0) {
   pose2d_t pose{};
   pose.utime = tick * kTickUs;
   pose.tick = tick;
+  pose.x = x;
+  pose.y = y;
+  pose.v = v;
   return pose;
 }
 
-}  // namespace marblebot::probe
+}  // namespace marblebot::test
