@@ -10,6 +10,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Debug info names files relative to the source tree, not by this clone's absolute path.
+# Besides, ccache (base_dir /work) then leaves the build folder out of its hash: without
+# this, a fresh clone (CI) missed the cache on every file, as -g records the folder.
+add_compile_options(-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.)
 
 # Where the shared reference data lives (reference worlds, tests skip without it).
 get_filename_component(MARBLEBOT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)

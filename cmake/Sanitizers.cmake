@@ -9,6 +9,10 @@
 #   tests in the same tree run unchanged.
 set(MARBLEBOT_SANITIZE "" CACHE STRING "-fsanitize= list for every project target (empty: none)")
 option(MARBLEBOT_FUZZ "build the libFuzzer targets of test/fuzz (clang)" OFF)
+# Sanitized code runs several times slower (ASan + UBSan at -O1, TSan more): every test's
+# time bound (ctest TIMEOUT, test/netns-run --timeout) is multiplied by this in such a tree.
+# tools/sanitize sets it; the factor is measured in docs/benchmarks.md.
+set(MARBLEBOT_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's time bound (sanitizer trees)")
 
 if(MARBLEBOT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MARBLEBOT_FUZZ needs clang (libFuzzer): configure with "

@@ -29,11 +29,26 @@ function(marblebot_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    MARBLEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    MARBLEBOT_SHARED_DIR="${MARBLEBOT_SHARED_DIR}"
-    MARBLEBOT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  marblebot_test_paths(${name})
   marblebot_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 30
-                       PROPERTIES TIMEOUT 120)
+  math(EXPR discovery_timeout "30 * ${MARBLEBOT_TIMEOUT_SCALE}")
+  math(EXPR test_timeout "120 * ${MARBLEBOT_TIMEOUT_SCALE}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT ${discovery_timeout} PROPERTIES TIMEOUT ${test_timeout})
+endfunction()
+
+# marblebot_test_paths(target): MARBLEBOT_SOURCE_DIR, MARBLEBOT_SHARED_DIR and
+# MARBLEBOT_BIN_DIR for a test (test/support/test_paths.h). The absolute paths live in one
+# generated file, not in every test file's flags: a fresh clone then misses ccache on that
+# one file only (docs/testing.md, "CI").
+function(marblebot_test_paths target)
+  if(NOT TARGET marblebot_test_paths)
+    configure_file(${CMAKE_SOURCE_DIR}/test/support/test_paths.cc.in
+                   ${CMAKE_BINARY_DIR}/test_paths.cc @ONLY)
+    add_library(marblebot_test_paths STATIC ${CMAKE_BINARY_DIR}/test_paths.cc)
+    target_include_directories(marblebot_test_paths PRIVATE ${CMAKE_SOURCE_DIR})
+    marblebot_warnings(marblebot_test_paths)
+  endif()
+  target_link_libraries(${target} PRIVATE marblebot_test_paths)
+  target_compile_options(${target} PRIVATE -include ${CMAKE_SOURCE_DIR}/test/support/test_paths.h)
 endfunction()

@@ -18,7 +18,7 @@ function(marblebot_fuzz_target name)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE ${ARG_DEPS})
-  target_compile_definitions(${target} PRIVATE MARBLEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  marblebot_test_paths(${target})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   marblebot_warnings(${target})
   add_test(NAME fuzz.${name}

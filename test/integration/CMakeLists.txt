@@ -20,6 +20,7 @@ function(marblebot_integration_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 60)
   endif()
+  math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * ${MARBLEBOT_TIMEOUT_SCALE}")  # sanitizer trees
   add_test(NAME ${name}
            COMMAND ${NETNS_RUN} --timeout ${ARG_TIMEOUT} -- ${ARG_COMMAND}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

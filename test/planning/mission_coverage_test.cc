@@ -56,7 +56,7 @@ TEST(Coverage, TheLidarSectorLeavesItsBlindSpotBehind) {
 
 TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
   for (const char* name : {"smallworld", "fiveroom", "bigworld"}) {
-    const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR "/worlds/") + name + ".yaml");
+    const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/" + name + ".yaml");
     const RoomGraph rooms = buildRoomGraph(world);
     const cv::Mat clearance = clearanceMetres(rooms.grid());
     for (const RoomInfo& r : rooms.rooms()) {

@@ -96,7 +96,7 @@ Trace drive(Mission& mission, Pose2D pose, int max_ticks) {
 
 struct SmallWorld : ::testing::Test {
   SmallWorld()
-      : world(loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/smallworld.yaml")),
+      : world(loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/smallworld.yaml")),
         rooms(buildRoomGraph(world)),
         planner(makePathPlanner(world.grid, PlannerConfig{})) {}
   World world;
