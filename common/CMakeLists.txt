@@ -14,7 +14,7 @@ marblebot_library(marblebot_common
   DEPS marblebot_core PkgConfig::OPENCV)
 
 marblebot_library(marblebot_lcm_node
-  SOURCES lcm_node.cc lcm_log_feed.cc scan_message.cc tick_ledger.cc tick_timing.cc
+  SOURCES lcm_node.cc lcm_datagram_filter.cc lcm_log_feed.cc scan_message.cc tick_ledger.cc tick_timing.cc
   DEPS marblebot_core marblebot::lcmtypes nlohmann_json::nlohmann_json)
 
 # The build tree looks like an install tree to common/data_path.h: build/share/marblebot/

@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -10,6 +11,7 @@
 #include <marblebot/heartbeat_t.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/lcm_datagram_filter.h"
 #include "common/log.h"
 #include "common/rng.h"
 
@@ -102,8 +104,16 @@ LcmNode::LcmNode(std::string name, const std::string& url)
       loss_(parseTestLoss(std::getenv("MARBLEBOT_TEST_LOSS"))),
       // Each node its own stream of the one seed, so two nodes do not lose the same ticks.
       loss_rng_(streamSeed(loss_.seed, nameHash(name_))) {
-  lcm_ = std::make_unique<lcm::LCM>(log_ ? std::string("memq://") : withReceiveBuffer(url));
+  const std::string lcm_url = log_ ? std::string("memq://") : withReceiveBuffer(url);
+  udpm_port_ = udpmPort(lcm_url);
+  // MARBLEBOT_LCM_FILTER=0 keeps every datagram (to measure what the filter saves).
+  const char* filter = std::getenv("MARBLEBOT_LCM_FILTER");
+  filter_allowed_ = filter == nullptr || std::string(filter) != "0";
+  const std::set<int> before = udpm_port_ > 0 ? udpSocketsOnPort(udpm_port_) : std::set<int>{};
+  lcm_ = std::make_unique<lcm::LCM>(lcm_url);
   if (!lcm_->good()) throw LcmUnavailable(unavailableMessage(url));
+  findReceiveSocket(before);
+  updateChannelFilter("");  // subscribed to nothing yet: nothing is let in
   installStopHandlers();
   next_heartbeat_ = std::chrono::steady_clock::now();
   if (loss_.rate > 0.0) {
@@ -168,10 +178,49 @@ void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& ch
   }
 }
 
+// liblcm opens its receive socket at the self-test or the first subscription; it is the
+// one UDP socket on the bus's port that was not there before.
+void LcmNode::findReceiveSocket(const std::set<int>& before) {
+  if (udpm_port_ <= 0 || recv_fd_ >= 0) return;
+  int found = -1, count = 0;
+  for (const int fd : udpSocketsOnPort(udpm_port_)) {
+    if (!before.count(fd)) found = fd, ++count;
+  }
+  if (count == 1) recv_fd_ = found;
+}
+
+// Before liblcm subscribes `channel` (empty: none new), so that none of its messages is
+// dropped once it is subscribed.
+void LcmNode::updateChannelFilter(const std::string& channel) {
+  if (!channel.empty()) {
+    if (!isPlainChannel(channel)) filter_allowed_ = false;
+    if (carriesLargeMessages(channel)) needs_large_ = true;
+    if (std::find(channels_.begin(), channels_.end(), channel) == channels_.end()) {
+      channels_.push_back(channel);
+    }
+  }
+  if (recv_fd_ < 0) return;
+  if (!filter_allowed_) {
+    if (filter_on_ && removeLcmFilter(recv_fd_)) filter_on_ = false;
+    return;
+  }
+  filter_on_ = keepOnlyLcmChannels(recv_fd_, channels_, needs_large_);
+  if (!filter_on_) removeLcmFilter(recv_fd_);
+}
+
+long LcmNode::kernelDrops() const { return recv_fd_ < 0 ? -1 : socketDrops(recv_fd_); }
+
 void LcmNode::subscribeRaw(const std::string& channel, RawHandler handler) {
   handlers_.push_back(std::make_unique<Subscription>(Subscription{this, std::move(handler)}));
+  const std::set<int> before =
+      udpm_port_ > 0 && recv_fd_ < 0 ? udpSocketsOnPort(udpm_port_) : std::set<int>{};
+  updateChannelFilter(channel);
   lcm::Subscription* subscription =
       lcm_->subscribeFunction(channel, &LcmNode::trampoline, handlers_.back().get());
+  if (recv_fd_ < 0) {
+    findReceiveSocket(before);
+    updateChannelFilter("");
+  }
   // LCM drops a subscription's messages silently beyond 30 waiting. A node that is behind
   // should see them, answer the newest and count the rest (realtime), and a burst should
   // not vanish: kQueueCapacity.
@@ -284,6 +333,9 @@ std::string LcmNode::summaryJson() const {
       {"decode_errors", counters_.decode_errors},
       {"dropped", counters_.dropped},
       {"test_lost", counters_.test_lost},
+      {"kernel_drops", kernelDrops()},
+      {"kernel_filter",
+       filter_on_ ? (dropsLargeMessages() ? "channels, no fragments" : "channels") : "off"},
       {"published", published_},
       {"answered", ledger_.answered()},
       {"skipped", ledger_.skipped()},

@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -186,6 +187,14 @@ class LcmNode {
   const TickTiming& timing() const { return timing_; }
   // The exit summary, one JSON object: counters, the ledger per stream, the timing.
   std::string summaryJson() const;
+  // True while the kernel drops the messages this node does not subscribe to before they
+  // reach the process (common/lcm_datagram_filter.h); with dropsLargeMessages(), also
+  // every message bigger than one datagram (it subscribes to no CAMERA or MAP).
+  bool filtersChannels() const { return filter_on_; }
+  bool dropsLargeMessages() const { return filter_on_ && !needs_large_; }
+  // Datagrams the kernel dropped on liblcm's receive socket (filtered, or a full buffer);
+  // -1 off udpm.
+  long kernelDrops() const;
 
   // True once SIGINT or SIGTERM arrived (or requestStop was called).
   static bool stopRequested();
@@ -203,6 +212,8 @@ class LcmNode {
   bool spinLogOnce();
   void checkSim();
   bool loseForTest();
+  void findReceiveSocket(const std::set<int>& before);
+  void updateChannelFilter(const std::string& channel);
 
   // LCM 1.3.1 takes only plain function pointers: each handler lives here and a static
   // trampoline calls it.
@@ -237,6 +248,11 @@ class LcmNode {
   bool sim_heard_ = false, sim_silent_ = false;
   std::string state_before_silence_;
   Clock::time_point sim_last_heard_{};
+  // The kernel-side filter of large messages (udpm only; recv_fd_ is liblcm's socket).
+  int udpm_port_ = -1;
+  int recv_fd_ = -1;
+  bool needs_large_ = false, filter_on_ = false, filter_allowed_ = true;
+  std::vector<std::string> channels_;  // subscribed, plain names; a regex clears the filter
 };
 
 }  // namespace marblebot

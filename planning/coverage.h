@@ -69,13 +69,23 @@ void castVisible(const GridMap& grid, const Vec2& from, double heading, double f
   const int rays = std::max(1, static_cast<int>(std::ceil(span / ray_step)));
   const double first = all_round ? 0.0 : heading - 0.5 * fov;
   mark(origin.row * grid.width() + origin.col);
+  // The planner does this every tick (some 90,000 samples on bigworld), so the sample's
+  // pixel is worked out here rather than through GridMap::worldToPixel, with the same
+  // arithmetic (so the same cells): inside the image exactly when 0 <= u < width and
+  // 0 <= v < height, and there floor is the integer part.
+  const double ox = grid.origin().x(), oy = grid.origin().y();
+  const int width = grid.width(), height = grid.height();
+  const Cell* cells = grid.cells().data();
   for (int i = 0; i < rays; ++i) {
     const double a = first + (all_round ? i * span / rays : i * span / std::max(1, rays - 1));
-    const Vec2 dir(std::cos(a), std::sin(a));
+    const double dx = std::cos(a), dy = std::sin(a);
     for (double d = step; d <= range; d += step) {
-      const Pixel p = grid.worldToPixel(from + d * dir);
-      if (!grid.contains(p) || grid.at(p) != Cell::kFree) break;
-      mark(p.row * grid.width() + p.col);
+      const double u = (from.x() + d * dx - ox) / s;
+      const double v = (from.y() + d * dy - oy) / s;
+      if (!(u >= 0.0 && u < width && v >= 0.0 && v < height)) break;
+      const int index = (height - 1 - static_cast<int>(v)) * width + static_cast<int>(u);
+      if (cells[index] != Cell::kFree) break;
+      mark(index);
     }
   }
 }

@@ -1,7 +1,12 @@
 // Coverage by ray casting and the viewpoints chosen to see a room's free floor.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <set>
+
 #include "common/clearance.h"
+#include "common/rng.h"
 #include "common/world.h"
 #include "planning/coverage.h"
 #include "planning/room_graph.h"
@@ -52,6 +57,43 @@ TEST(Coverage, TheLidarSectorLeavesItsBlindSpotBehind) {
   const Pixel behind = g.worldToPixel(Vec2(2.0, 3.0));  // straight behind: in the 100° gap
   EXPECT_TRUE(seen.seen(ahead.row * 100 + ahead.col));
   EXPECT_FALSE(seen.seen(behind.row * 100 + behind.col));
+}
+
+// castVisible works out each sample's pixel inline (it runs every tick): it must mark exactly
+// the cells that GridMap::worldToPixel gives, the rule it replaced, from anywhere, facing
+// anywhere, near the image's edges too (bigworld's map and a small open one).
+TEST(Coverage, CastVisibleMarksWhatWorldToPixelGives) {
+  const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
+  for (const GridMap* g : {&world.grid, nullptr}) {
+    const GridMap small = open(true);
+    const GridMap& grid = g ? *g : small;
+    std::mt19937_64 rng(7);
+    const Vec2 lo = grid.origin(), hi = lo + Vec2(grid.widthMetres(), grid.heightMetres());
+    int casts = 0;
+    for (int trial = 0; trial < 400 && casts < 60; ++trial) {
+      const Vec2 from(uniform(rng, lo.x(), hi.x()), uniform(rng, lo.y(), hi.y()));
+      if (!grid.isFree(from)) continue;
+      ++casts;
+      const double a = uniform(rng, -M_PI, M_PI);
+      std::set<int> got, want;
+      castVisible(grid, from, a, 4.5379, 8.0, 0.01, [&](int i) { got.insert(i); });
+      // The rule before: every sample through worldToPixel, contains and at.
+      const Pixel o = grid.worldToPixel(from);
+      want.insert(o.row * grid.width() + o.col);
+      const int rays = static_cast<int>(std::ceil(4.5379 / 0.01));
+      for (int i = 0; i < rays; ++i) {
+        const double r = a - 0.5 * 4.5379 + i * 4.5379 / (rays - 1);
+        const Vec2 dir(std::cos(r), std::sin(r));
+        for (double d = 0.5 * grid.resolution(); d <= 8.0; d += 0.5 * grid.resolution()) {
+          const Pixel p = grid.worldToPixel(from + d * dir);
+          if (!grid.contains(p) || grid.at(p) != Cell::kFree) break;
+          want.insert(p.row * grid.width() + p.col);
+        }
+      }
+      ASSERT_EQ(got, want) << "from (" << from.x() << ", " << from.y() << ") facing " << a;
+    }
+    EXPECT_GE(casts, 30);
+  }
 }
 
 TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
