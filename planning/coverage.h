@@ -40,6 +40,10 @@ class SeenGrid {
 
   // Marks what the lidar and the camera see from `pose`.
   void look(const Pose2D& pose, const SensorFootprint& sensors);
+  // The cells `look(pose, sensors)` would mark that are not seen yet, without marking
+  // them (markAll does): the cast can run ahead, while nothing changes what is seen.
+  std::vector<int> unseenInView(const Pose2D& pose, const SensorFootprint& sensors) const;
+  void markAll(const std::vector<int>& cells);
   // Marks what a full turn at `position` would see out to `range`.
   void lookAround(const Vec2& position, double range, double ray_step);
 

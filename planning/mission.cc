@@ -424,6 +424,10 @@ void Mission::end(Phase phase, const std::string& reason) {
       " m driven");
 }
 
+void Mission::lookAhead(std::int64_t utime, const Pose2D& pose) {
+  look_ahead_ = Look{utime, pose, seen_.unseenInView(pose, config_.sensors)};
+}
+
 std::vector<std::string> Mission::takeLog() {
   std::vector<std::string> out = std::move(pending_log_);
   pending_log_.clear();
@@ -436,7 +440,14 @@ MissionStep Mission::step(std::int64_t utime, const Pose2D& pose) {
   now_utime_ = utime;
   if (last_position_) status_.distance += (robot - *last_position_).norm();
   last_position_ = robot;
-  seen_.look(pose, config_.sensors);
+  const bool looked = look_ahead_ && look_ahead_->utime == utime && look_ahead_->pose.x == pose.x &&
+                      look_ahead_->pose.y == pose.y && look_ahead_->pose.theta == pose.theta;
+  if (looked) {
+    seen_.markAll(look_ahead_->cells);
+  } else {
+    seen_.look(pose, config_.sensors);
+  }
+  look_ahead_.reset();
   new_path_.reset();
 
   MissionStep out;

@@ -120,6 +120,12 @@ class Mission {
   void onCollected(const Vec2& position, int remaining);
 
   MissionStep step(std::int64_t utime, const Pose2D& pose);
+  // The sensors' cast of step(utime, pose), done ahead: the node calls it as soon as the
+  // pose is in, while perception still works on the same tick (lockstep). A step with
+  // the same utime and pose then marks what it found instead of casting; any other step
+  // casts as before. The same cells either way: what is seen only grows (steps and
+  // resume add to it), and the cast keeps every visible cell not seen when it ran.
+  void lookAhead(std::int64_t utime, const Pose2D& pose);
 
   // A restarted planner takes over a mission under way (before its first step): every
   // free floor cell that `mapped` says perception's map already knows counts as seen, so
@@ -208,6 +214,12 @@ class Mission {
   std::optional<std::vector<Vec2>> new_path_;
   bool unreachable_this_tick_ = false;
   std::vector<std::string> pending_log_;
+  struct Look {
+    std::int64_t utime;
+    Pose2D pose;
+    std::vector<int> cells;
+  };
+  std::optional<Look> look_ahead_;
 };
 
 template <class Mapped>

@@ -139,6 +139,11 @@ class PlannerNode {
       return;
     }
     poses_[m.tick] = m;
+    // Lockstep: the pose of tick k comes while perception still works on tick k, so the
+    // sensors' cast of the step runs now, beside perception, not after its MARBLES k.
+    if (options_.wait_marbles && poses_.size() == 1 && m.tick > last_tick_) {
+      mission_.lookAhead(m.utime, mb::Pose2D{m.x, m.y, m.theta});
+    }
     answerReady();
   }
 

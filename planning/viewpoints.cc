@@ -8,15 +8,22 @@
 namespace marblebot::planning {
 namespace {
 
-// Cells of the room seen from `at`: an all-round cast filtered to the room's cells.
+// Cells of the room seen from `at`, ascending: an all-round cast filtered to the room's
+// cells. Every ray passes the cells near `at`, so a cast names some cells dozens of times:
+// `marked` (all zero between calls) keeps each once, and only the distinct cells are
+// sorted (sorting every sample was most of the cost of entering a room).
 std::vector<int> roomCellsInView(const GridMap& grid, const std::vector<std::uint8_t>& in_room,
-                                 const Vec2& at, const ViewpointConfig& config) {
+                                 const Vec2& at, const ViewpointConfig& config,
+                                 std::vector<std::uint8_t>& marked) {
   std::vector<int> sees;
   castVisible(grid, at, 0.0, 2.0 * M_PI, config.range, config.ray_step, [&](int index) {
-    if (in_room[static_cast<std::size_t>(index)]) sees.push_back(index);
+    const auto i = static_cast<std::size_t>(index);
+    if (!in_room[i] || marked[i]) return;
+    marked[i] = 1;
+    sees.push_back(index);
   });
+  for (const int index : sees) marked[static_cast<std::size_t>(index)] = 0;
   std::sort(sees.begin(), sees.end());
-  sees.erase(std::unique(sees.begin(), sees.end()), sees.end());
   return sees;
 }
 
@@ -27,7 +34,7 @@ RoomViews roomViews(const GridMap& grid, const cv::Mat& clearance, int label,
                     const ViewpointConfig& config) {
   RoomViews views;
   views.label = label;
-  std::vector<std::uint8_t> in_room(grid.cells().size(), 0);
+  std::vector<std::uint8_t> in_room(grid.cells().size(), 0), marked(grid.cells().size(), 0);
   for (const Pixel& p : cells) {
     const int index = p.row * grid.width() + p.col;
     in_room[static_cast<std::size_t>(index)] = 1;
@@ -41,10 +48,11 @@ RoomViews roomViews(const GridMap& grid, const cv::Mat& clearance, int label,
     if (p.col % pitch != pitch / 2 || p.row % pitch != pitch / 2) continue;
     const Vec2 at = grid.pixelCentre(p);
     if (clearanceAt(clearance, grid, at) < config.min_clearance) continue;
-    views.candidates.push_back({at, roomCellsInView(grid, in_room, at, config)});
+    views.candidates.push_back({at, roomCellsInView(grid, in_room, at, config, marked)});
   }
   if (views.candidates.empty()) {
-    views.candidates.push_back({fallback, roomCellsInView(grid, in_room, fallback, config)});
+    views.candidates.push_back(
+        {fallback, roomCellsInView(grid, in_room, fallback, config, marked)});
   }
   return views;
 }

@@ -1,6 +1,7 @@
 // Coverage by ray casting and the viewpoints chosen to see a room's free floor.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -64,7 +65,7 @@ TEST(Coverage, TheLidarSectorLeavesItsBlindSpotBehind) {
 // anywhere, near the image's edges too (bigworld's map and a small open one).
 TEST(Coverage, CastVisibleMarksWhatWorldToPixelGives) {
   const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
-  for (const GridMap* g : {&world.grid, nullptr}) {
+  for (const GridMap* g : {&world.grid, static_cast<const GridMap*>(nullptr)}) {
     const GridMap small = open(true);
     const GridMap& grid = g ? *g : small;
     std::mt19937_64 rng(7);
@@ -94,6 +95,36 @@ TEST(Coverage, CastVisibleMarksWhatWorldToPixelGives) {
     }
     EXPECT_GE(casts, 30);
   }
+}
+
+// Each candidate's `sees`: the room's cells an all-round cast from it enters, ascending,
+// each once (bigworld's rooms: the cast names many cells many times).
+TEST(Viewpoints, EachCandidateSeesTheRoomCellsOfItsCastSortedOnce) {
+  const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
+  const RoomGraph rooms = buildRoomGraph(world);
+  const cv::Mat clearance = clearanceMetres(rooms.grid());
+  const ViewpointConfig config;
+  int checked = 0;
+  for (const RoomInfo& r : rooms.rooms()) {
+    if (r.label % 4 != 1) continue;  // a few rooms keep the test short
+    std::vector<std::uint8_t> in_room(rooms.grid().cells().size(), 0);
+    for (const Pixel& p : rooms.roomCells(r.label))
+      in_room[static_cast<std::size_t>(p.row * rooms.grid().width() + p.col)] = 1;
+    const RoomViews views =
+        roomViews(rooms.grid(), clearance, r.label, rooms.roomCells(r.label), r.interior, config);
+    for (const Viewpoint& v : views.candidates) {
+      std::vector<int> want;
+      castVisible(rooms.grid(), v.position, 0.0, 2.0 * M_PI, config.range, config.ray_step,
+                  [&](int i) {
+                    if (in_room[static_cast<std::size_t>(i)]) want.push_back(i);
+                  });
+      std::sort(want.begin(), want.end());
+      want.erase(std::unique(want.begin(), want.end()), want.end());
+      ASSERT_EQ(v.sees, want) << "room " << r.label;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
 }
 
 TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {

@@ -124,6 +124,42 @@ TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
   EXPECT_TRUE(run.steps.back().goal.kind == GoalKind::kNone) << "stops at the end";
 }
 
+// The node casts the sensors' view as soon as the pose is in (lookAhead), before MARBLES
+// and the step: the same mission, step for step, cell for cell. Every 7th tick the cast
+// ahead is from another pose (a pose the step is not given): the step casts anew.
+TEST_F(SmallWorld, LookingAheadChangesNothing) {
+  const Vec2 marble(-2.0, -3.0);
+  const auto run = [&](bool ahead, Mission& mission) {
+    bool collected = false;
+    return drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D& p) {
+      if (ahead) {
+        const bool other = (utime / kTick) % 7 == 3;
+        mission.lookAhead(utime, other ? Pose2D{p.x + 0.5, p.y, p.theta + 1.0} : p);
+      }
+      if (collected) return;
+      if ((Vec2(p.x, p.y) - marble).norm() < 0.8) {
+        collected = true;
+        mission.onCollected(marble, 1);
+      } else if (utime >= 10 * kTick) {
+        mission.onMarbles(utime, {{7, marble}});
+      }
+    });
+  };
+  Mission plain(rooms, *planner, MissionConfig{}), looked(rooms, *planner, MissionConfig{});
+  const Trace a = run(false, plain), b = run(true, looked);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    ASSERT_EQ(a.steps[k].goal.position, b.steps[k].goal.position) << "tick " << k;
+    ASSERT_EQ(a.steps[k].status.state, b.steps[k].status.state) << "tick " << k;
+  }
+  EXPECT_EQ(a.log, b.log);
+  for (std::size_t i = 0; i < rooms.grid().cells().size(); ++i) {
+    ASSERT_EQ(plain.seen().seen(static_cast<int>(i)), looked.seen().seen(static_cast<int>(i)))
+        << "cell " << i;
+  }
+  EXPECT_GT(a.steps.size(), 50u);
+}
+
 // A restarted planner (--resume): what perception's map already knows counts as seen.
 TEST_F(SmallWorld, AResumedMissionTakesRoomsTheMapCoversAsSearched) {
   Mission fresh(rooms, *planner, MissionConfig{});
