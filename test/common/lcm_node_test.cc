@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/cli.h"
+#include "common/lcm_datagram_filter.h"
 
 namespace marblebot {
 namespace {
@@ -216,4 +217,36 @@ TEST(TestLoss, DropsAboutTheRateOfReceivedMessagesRepeatably) {
   EXPECT_EQ(a, received()) << "the same seed loses the same messages";
 }
 
+}  // namespace marblebot
+
+namespace marblebot {
+namespace {
+
+// Which sockets and channels the kernel filter (common/lcm_datagram_filter.h) works on; the
+// filter itself is tested on the real bus (integration.lcm_large_filter).
+TEST(LcmDatagramFilter, PortsOfUrlsAndKindsOfChannels) {
+  EXPECT_EQ(udpmPort("udpm://239.255.76.67:7700?ttl=0"), 7700);
+  EXPECT_EQ(udpmPort("udpm://239.255.76.67:7701"), 7701);
+  EXPECT_EQ(udpmPort("udpm://239.255.76.67?ttl=0"), 7667);
+  EXPECT_EQ(udpmPort("udpm://"), 7667);
+  EXPECT_EQ(udpmPort("memq://"), -1);
+  EXPECT_EQ(udpmPort("file:///tmp/x.lcmlog"), -1);
+  EXPECT_TRUE(carriesLargeMessages("CAMERA"));
+  EXPECT_TRUE(carriesLargeMessages("MAP"));
+  EXPECT_FALSE(carriesLargeMessages("SCAN"));
+  EXPECT_TRUE(isPlainChannel("POSE_TRUTH"));
+  EXPECT_TRUE(isPlainChannel("PROBE-2"));
+  EXPECT_FALSE(isPlainChannel(".*"));
+  EXPECT_FALSE(isPlainChannel("MARBLES_.*"));
+  EXPECT_FALSE(isPlainChannel(""));
+}
+
+TEST(LcmDatagramFilter, NodesOffUdpmHaveNoFilter) {
+  LcmNode node("test-node", "memq://");
+  node.subscribeRaw("SCAN", [](const lcm::ReceiveBuffer*) {});
+  EXPECT_FALSE(node.filtersChannels());
+  EXPECT_EQ(node.kernelDrops(), -1);
+}
+
+}  // namespace
 }  // namespace marblebot
