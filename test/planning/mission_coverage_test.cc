@@ -1,7 +1,13 @@
 // Coverage by ray casting and the viewpoints chosen to see a room's free floor.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
 #include "common/clearance.h"
+#include "common/rng.h"
 #include "common/world.h"
 #include "planning/coverage.h"
 #include "planning/room_graph.h"
@@ -52,6 +58,73 @@ TEST(Coverage, TheLidarSectorLeavesItsBlindSpotBehind) {
   const Pixel behind = g.worldToPixel(Vec2(2.0, 3.0));  // straight behind: in the 100° gap
   EXPECT_TRUE(seen.seen(ahead.row * 100 + ahead.col));
   EXPECT_FALSE(seen.seen(behind.row * 100 + behind.col));
+}
+
+// castVisible works out each sample's pixel inline (it runs every tick): it must mark exactly
+// the cells that GridMap::worldToPixel gives, the rule it replaced, from anywhere, facing
+// anywhere, near the image's edges too (bigworld's map and a small open one).
+TEST(Coverage, CastVisibleMarksWhatWorldToPixelGives) {
+  const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
+  for (const GridMap* g : {&world.grid, static_cast<const GridMap*>(nullptr)}) {
+    const GridMap small = open(true);
+    const GridMap& grid = g ? *g : small;
+    std::mt19937_64 rng(7);
+    const Vec2 lo = grid.origin(), hi = lo + Vec2(grid.widthMetres(), grid.heightMetres());
+    int casts = 0;
+    for (int trial = 0; trial < 400 && casts < 60; ++trial) {
+      const Vec2 from(uniform(rng, lo.x(), hi.x()), uniform(rng, lo.y(), hi.y()));
+      if (!grid.isFree(from)) continue;
+      ++casts;
+      const double a = uniform(rng, -M_PI, M_PI);
+      std::set<int> got, want;
+      castVisible(grid, from, a, 4.5379, 8.0, 0.01, [&](int i) { got.insert(i); });
+      // The rule before: every sample through worldToPixel, contains and at.
+      const Pixel o = grid.worldToPixel(from);
+      want.insert(o.row * grid.width() + o.col);
+      const int rays = static_cast<int>(std::ceil(4.5379 / 0.01));
+      for (int i = 0; i < rays; ++i) {
+        const double r = a - 0.5 * 4.5379 + i * 4.5379 / (rays - 1);
+        const Vec2 dir(std::cos(r), std::sin(r));
+        for (double d = 0.5 * grid.resolution(); d <= 8.0; d += 0.5 * grid.resolution()) {
+          const Pixel p = grid.worldToPixel(from + d * dir);
+          if (!grid.contains(p) || grid.at(p) != Cell::kFree) break;
+          want.insert(p.row * grid.width() + p.col);
+        }
+      }
+      ASSERT_EQ(got, want) << "from (" << from.x() << ", " << from.y() << ") facing " << a;
+    }
+    EXPECT_GE(casts, 30);
+  }
+}
+
+// Each candidate's `sees`: the room's cells an all-round cast from it enters, ascending,
+// each once (bigworld's rooms: the cast names many cells many times).
+TEST(Viewpoints, EachCandidateSeesTheRoomCellsOfItsCastSortedOnce) {
+  const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
+  const RoomGraph rooms = buildRoomGraph(world);
+  const cv::Mat clearance = clearanceMetres(rooms.grid());
+  const ViewpointConfig config;
+  int checked = 0;
+  for (const RoomInfo& r : rooms.rooms()) {
+    if (r.label % 4 != 1) continue;  // a few rooms keep the test short
+    std::vector<std::uint8_t> in_room(rooms.grid().cells().size(), 0);
+    for (const Pixel& p : rooms.roomCells(r.label))
+      in_room[static_cast<std::size_t>(p.row * rooms.grid().width() + p.col)] = 1;
+    const RoomViews views =
+        roomViews(rooms.grid(), clearance, r.label, rooms.roomCells(r.label), r.interior, config);
+    for (const Viewpoint& v : views.candidates) {
+      std::vector<int> want;
+      castVisible(rooms.grid(), v.position, 0.0, 2.0 * M_PI, config.range, config.ray_step,
+                  [&](int i) {
+                    if (in_room[static_cast<std::size_t>(i)]) want.push_back(i);
+                  });
+      std::sort(want.begin(), want.end());
+      want.erase(std::unique(want.begin(), want.end()), want.end());
+      ASSERT_EQ(v.sees, want) << "room " << r.label;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
 }
 
 TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
