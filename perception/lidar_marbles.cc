@@ -211,6 +211,53 @@ bool seenThrough(const std::vector<Segment>& segments, std::size_t segment, std:
   return false;
 }
 
+// A wall face that runs on into the window: beyond one end of the window, in the same
+// segment, the points leave the circle and lie on a straight line; if that line, extended,
+// passes through the circle (or has the centre on its far side) and the window's own points
+// next to that end lie on it too, the "arc" is the face plus whatever follows it (a wall
+// end's corner, a jamb, a marble behind): a marble cannot contain a wall. Measured on the
+// tuning seeds, most corner detections are this. A real marble beside a wall passes: the
+// wall is tangent to it (the sphere touches the wall at 0.5 m from its centre, the scan
+// plane's section is 0.49 m) and only the arc point at the contact, if any, lies on the
+// wall's line; a marble touching a wall end (its face's line cutting the marble) passes
+// because its arc leaves the line at once.
+bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::size_t end,
+                  const Circle& circle, const Vec2& sensor, const LidarMarbleConfig& config) {
+  const double section = config.sectionRadius();
+  const double sigma = config.noise_sigma;
+  const double on_circle = 0.01 + 2.0 * sigma;  // still the arc: skip
+  const double on_line = 0.005 + 2.5 * sigma;   // a window point on the wall's line
+  const double cut = section - (config.wall_cut_margin + 3.0 * sigma);
+  std::vector<Vec2> beyond;
+  for (int side = 0; side < 2; ++side) {
+    // Walk outwards from the window's end on this side.
+    const long step = side == 0 ? -1 : 1;
+    long i = side == 0 ? long(begin) - 1 : long(end);
+    auto inside = [&](long k) { return k >= 0 && k < long(segment.size()); };
+    while (inside(i) &&
+           std::abs((segment[std::size_t(i)].robot - circle.centre).norm() - section) <= on_circle)
+      i += step;
+    beyond.clear();
+    for (; inside(i) && beyond.size() < 6; i += step)
+      beyond.push_back(segment[std::size_t(i)].robot);
+    if (beyond.size() < 3) continue;
+    const Line line = fitLine(beyond);
+    if (line.rms > 0.005 + 1.5 * sigma) continue;  // not straight: no wall
+    // Signed distance of the centre from the line, positive on the sensor's side.
+    const double sensor_side = line.distance(sensor) >= 0.0 ? 1.0 : -1.0;
+    if (sensor_side * line.distance(circle.centre) >= cut) continue;
+    // The window's points at this end that lie on the line, counted inwards.
+    int on = 0;
+    for (long k = side == 0 ? long(begin) : long(end) - 1; k >= long(begin) && k < long(end);
+         k -= step) {
+      if (std::abs(line.distance(segment[std::size_t(k)].robot)) > on_line) break;
+      ++on;
+    }
+    if (on >= config.wall_run_points) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
@@ -261,8 +308,9 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
         if (circleRmsLowerBound(algebraic_rms, section, e - i) > config.allowedRms()) continue;
         const auto window = std::span<const Vec2>(points).subspan(i, e - i);
         auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa);
-        if (c && !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, open_angles,
-                              config)) {
+        if (c && !wallRunsInto(segments[s], i, e, c->fixed, sensor_in_robot, config) &&
+            !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, open_angles,
+                         config)) {
           c->segment = s;
           c->begin = i;
           c->end = e;

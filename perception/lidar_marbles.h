@@ -16,7 +16,9 @@
 //  - the arc spans enough angle around the centre (a flat piece of wall is no arc), and
 //  - no other beam of the sweep sees through the circle (crosses it well inside its edge
 //    and returns from behind it, or not at all), which rejects wall corners the tests
-//    above let pass.
+//    above let pass, and
+//  - no straight wall beside the window runs on into it (its line crossing the circle and
+//    the window's end points on it: a wall face joined to a corner or to what lies beyond).
 // Windows are grown from each start to the longest that passes, then the best
 // non-overlapping windows win. A marble touching a wall is found because the window that
 // covers just the arc passes, whatever the wall beside it does.
@@ -43,10 +45,12 @@ struct LidarMarbleConfig {
   double look_through_base =
       0.02;  // m: look-through depth (+ 3σ); rays within half of it + σ of the edge are not judged
   double wall_cut_base =
-      0.03;            // m: a straight run beside the arc is a wall within this + 1.5σ (RMS), and
-                       // cuts the circle when its line passes this + 2σ inside the section radius
-  int min_points = 5;  // four noisy points cannot tell a far corner from an arc
-  double max_range = 10.0;  // m, from the sensor
+      0.03;  // m: a straight run beside the arc is a wall within this + 1.5σ (RMS), and
+             // cuts the circle when its line passes this + 2σ inside the section radius
+  double wall_cut_margin = 0.1;  // m (+ 3σ): a wall line this far inside the section cuts it
+  int wall_run_points = 2;       // window points on a wall line running into it: no marble
+  int min_points = 5;            // four noisy points cannot tell a far corner from an arc
+  double max_range = 10.0;       // m, from the sensor
 
   double sectionRadius() const;
   double allowedRms() const { return rms_base + 1.5 * noise_sigma; }

@@ -168,6 +168,38 @@ void printBeamsAround(const Scan& scan, const LidarMarble& m, const LidarMarbleC
   }
 }
 
+// For a false detection: the 3 m square of the world around its centre, one character per
+// cell ('#' wall, '.' free), the scan's points ('o', '*' on the arc), the centre ('C').
+void printNeighbourhood(const World& world, const Scan& scan, const Pose2D& pose,
+                        const LidarMarble& m, double clearance) {
+  const double res = world.grid.resolution();
+  const int half = int(std::lround(1.5 / res));
+  std::vector<std::string> rows(std::size_t(2 * half + 1),
+                                std::string(std::size_t(2 * half + 1), ' '));
+  auto cell = [&](const Vec2& p, int* cx, int* cy) {
+    *cx = int(std::floor((p.x() - m.world.x()) / res + 0.5)) + half;
+    *cy = half - int(std::floor((p.y() - m.world.y()) / res + 0.5));
+    return *cx >= 0 && *cy >= 0 && *cx <= 2 * half && *cy <= 2 * half;
+  };
+  for (int y = 0; y <= 2 * half; ++y)
+    for (int x = 0; x <= 2 * half; ++x) {
+      const Vec2 p = m.world + Vec2((x - half) * res, (half - y) * res);
+      rows[std::size_t(y)][std::size_t(x)] = world.grid.isFree(p) ? '.' : '#';
+    }
+  for (const ScanPoint& p : scanPoints(scan, pose)) {
+    int x = 0, y = 0;
+    if (cell(p.world, &x, &y))
+      rows[std::size_t(y)][std::size_t(x)] =
+          p.beam >= m.first_beam && p.beam <= m.last_beam ? '*' : 'o';
+  }
+  int x = 0, y = 0;
+  if (cell(m.world, &x, &y)) rows[std::size_t(y)][std::size_t(x)] = 'C';
+  const Vec2 to_robot = (pose.position() - m.world).normalized();
+  std::cerr << "   centre clearance " << clearance << ", robot towards " << to_robot.x() << " "
+            << to_robot.y() << "\n";
+  for (const auto& r : rows) std::cerr << "   |" << r << "|\n";
+}
+
 void scoreLidarAt(const World& world, const FreeSpace& free,
                   const std::vector<sim::SceneMarble>& marbles, const PoseData& data,
                   const Pose2D& pose, const ScanResult& result, const std::vector<Vec2>& corners,
@@ -219,6 +251,7 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
                 << " corner " << corner << " sigma " << result.noise_sigma << " beams "
                 << m.first_beam << "-" << m.last_beam << "\n";
       printBeamsAround(data.scan, m, config);
+      printNeighbourhood(world, data.scan, pose, m, free.clearance(m.world));
     }
   }
   (void)world;
