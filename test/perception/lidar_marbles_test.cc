@@ -139,6 +139,30 @@ TEST(LidarMarbles, AnOpenBeamThroughTheCircleRejectsIt) {
   EXPECT_TRUE(detectLidarMarbles(segments, scan.mount, Pose2D{}, config, across).empty());
 }
 
+// The corner detections on bigworld's tuning seeds: a 0.2 m thick wall ending at x = 1,
+// a marble resting just beyond its end, seen from below so that the wall's face (y = 3) and
+// the marble are one segment. A window of four face points and the marble's first point
+// fits a 0.49 m circle within the noise; the wall's line, running on into that window,
+// crosses the circle (its centre lies behind the face), so no marble can be there. The
+// real marble, whose arc leaves the face's line at once, must still be found.
+TEST(LidarMarbles, AWallFaceRunningIntoAnArcIsNoMarble) {
+  const Vec2 marble(1.5, 3.4);
+  SyntheticWorld world{{{{-10, 3}, {1, 3}}, {{1, 3}, {1, 3.2}}, {{1, 3.2}, {-10, 3.2}}},
+                       {{marble, kSection}}};
+  for (double y : {0.0, 0.5, 1.0})
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const Pose2D pose{-1.0, y, 1.0};
+      const Scan scan = makeScan(world, pose, 0.01, seed);
+      LidarMarbleConfig config;
+      config.noise_sigma = 0.01;
+      const auto segments = splitSegments(scanPoints(scan, pose), scan.angle_increment);
+      const auto found =
+          detectLidarMarbles(segments, scan.mount, pose, config, noReturnAngles(scan));
+      ASSERT_EQ(found.size(), 1u) << y << " " << seed;
+      EXPECT_LT((found[0].world - marble).norm(), 0.05) << y << " " << seed;
+    }
+}
+
 TEST(LidarMarbles, TwoMarblesSideBySide) {
   const Vec2 a(3.0, kSection), b(3.0, -kSection);
   SyntheticWorld world{{}, {{a, kSection}, {b, kSection}}};

@@ -236,6 +236,10 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
                 << (m.position - pose.position()).norm() << " beams " << n << " at_wall " << at_wall
                 << " points " << arc.size() << ": " << explainArc(arc, data.scan.mount, config)
                 << "\n";
+      LidarMarble truth;
+      truth.world = m.position;
+      truth.first_beam = truth.last_beam = -1;
+      if (at_wall) printNeighbourhood(world, data.scan, pose, truth, free.clearance(m.position));
     }
   }
   for (std::size_t d = 0; d < result.marbles.size(); ++d) {
