@@ -219,8 +219,10 @@ bool seenThrough(const std::vector<Segment>& segments, std::size_t segment, std:
 // tuning seeds, most corner detections are this. A real marble beside a wall passes: the
 // wall is tangent to it (the sphere touches the wall at 0.5 m from its centre, the scan
 // plane's section is 0.49 m) and only the arc point at the contact, if any, lies on the
-// wall's line; a marble touching a wall end (its face's line cutting the marble) passes
-// because its arc leaves the line at once.
+// wall's line. What it costs: a marble resting just beyond a wall end whose face's line is
+// tangent to its near side has its centre behind that line too, and at σ = 0.03 the arc's
+// points near the tangent lie within the line's noise band (13 of 2268 marbles on the
+// tuning seeds; none at σ = 0.01).
 bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::size_t end,
                   const Circle& circle, const Vec2& sensor, const LidarMarbleConfig& config) {
   const double section = config.sectionRadius();
