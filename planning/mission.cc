@@ -219,7 +219,8 @@ bool Mission::plan(const Vec2& robot, std::int64_t utime, const std::string& wha
         path.reason + "): given up");
     return false;
   }
-  target_->follower.emplace(path.points, config_.follow);
+  target_->follower.emplace(path.points, config_.follow,
+                            [this](const Vec2& p) { return planner_.clearance(p); });
   target_->best_remaining = path.length;
   target_->progress_utime = utime;
   new_path_ = path.points;

@@ -1,5 +1,6 @@
 // Projection onto a path and the carrot-following waypoint stream (path_planner.h).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "planning/path_planner.h"
@@ -49,8 +50,33 @@ Vec2 lookaheadPoint(const std::vector<Vec2>& path, const Vec2& p, double lookahe
   return pointAt(path, projectOntoPath(path, p).progress + lookahead);
 }
 
-PathFollower::PathFollower(std::vector<Vec2> path, Config config)
-    : path_(std::move(path)), config_(config) {}
+PathFollower::PathFollower(std::vector<Vec2> path, Config config, Clearance clearance)
+    : path_(std::move(path)), config_(config), clearance_(std::move(clearance)) {}
+
+double PathFollower::lineClearance(const Vec2& a, const Vec2& b) const {
+  constexpr double kStep = 0.05;  // m: a cell of the finest project maps
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kStep)));
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= n; ++i) least = std::min(least, clearance_(a + (b - a) * (i / double(n))));
+  return least;
+}
+
+double PathFollower::sightedCarrot(const Vec2& robot, double carrot) const {
+  constexpr double kStep = 0.1;      // m along the path per pull-back
+  constexpr double kMinAhead = 0.5;  // m: nearer, the controller would call it reached
+  // What the path itself keeps over the stretch (a narrow passage is as clear as it is),
+  // and what the robot has where it stands, bound what the line can be asked to keep.
+  double path_clear = clearance_(robot);
+  for (double s = progress_; s <= carrot; s += kStep) {
+    path_clear = std::min(path_clear, clearance_(pointAt(path_, s)));
+  }
+  const double need = std::min(config_.sight_clearance, path_clear) - 0.01;
+  while (carrot - kStep >= progress_ + kMinAhead &&
+         lineClearance(robot, pointAt(path_, carrot)) < need) {
+    carrot -= kStep;
+  }
+  return carrot;
+}
 
 PathFollower::Step PathFollower::step(const Vec2& robot) {
   Step out;
@@ -71,9 +97,16 @@ PathFollower::Step PathFollower::step(const Vec2& robot) {
   while (carrot < total && (pointAt(path_, carrot) - robot).norm() < config_.pass_tolerance) {
     carrot += config_.lookahead;
   }
+  if (clearance_ && config_.sight_clearance > 0.0) {
+    const double sighted = sightedCarrot(robot, std::min(carrot, total));
+    out.sighted = sighted < std::min(carrot, total);
+    if (out.sighted) carrot = sighted;
+  }
   out.final = carrot >= total;
   out.waypoint = out.final ? path_.back() : pointAt(path_, carrot);
-  out.tolerance = out.final ? config_.goal_tolerance : config_.pass_tolerance;
+  out.tolerance = out.final     ? config_.goal_tolerance
+                  : out.sighted ? config_.sighted_tolerance
+                                : config_.pass_tolerance;
   out.progress = progress_;
   out.remaining = total - progress_;
   out.off_path = at.distance;

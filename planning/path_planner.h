@@ -6,6 +6,7 @@
 // Pure C++ (no LCM). Coordinates are world metres (common/grid_map.h conventions).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,7 +104,16 @@ class PathFollower {
     double off_path_limit = 1.5;  // m; farther from the path ⇒ offPath() (replan)
     double goal_tolerance = 0.3;  // m; the final GOAL's tolerance
     double pass_tolerance = 1.0;  // m; intermediate waypoint GOALs' tolerance
+    // With a clearance map (the constructor's `clearance`): the carrot is pulled back
+    // along the path until the straight line from the robot to it keeps this far from
+    // walls (or as far as the path itself does over that stretch, if less). The
+    // controller heads straight for the carrot, so a carrot 2.5 m on round a post or a
+    // desk corner would send it into the post, where avoidance and goal seeking deadlock.
+    double sight_clearance = 0.5;    // m
+    double sighted_tolerance = 0.2;  // m; the GOAL tolerance of a pulled-back carrot
   };
+  // Wall clearance (m) at a world point; 0 in walls.
+  using Clearance = std::function<double(const Vec2&)>;
   struct Step {
     Vec2 waypoint;           // publish this as the GOAL position
     double tolerance = 0.0;  // and this as its tolerance
@@ -111,16 +121,23 @@ class PathFollower {
     double progress = 0.0;   // m along the path
     double remaining = 0.0;  // m to the goal along the path
     double off_path = 0.0;   // m from the path
+    bool sighted = false;    // the carrot was pulled back to keep the line to it clear
   };
 
-  PathFollower(std::vector<Vec2> path, Config config);
+  PathFollower(std::vector<Vec2> path, Config config, Clearance clearance = {});
   Step step(const Vec2& robot);
   bool offPath() const { return off_path_; }
   const std::vector<Vec2>& path() const { return path_; }
 
  private:
+  // The carrot (m along the path) pulled back until the line from `robot` to it is clear.
+  double sightedCarrot(const Vec2& robot, double carrot) const;
+  // Least clearance along the segment a-b, sampled at the map's scale.
+  double lineClearance(const Vec2& a, const Vec2& b) const;
+
   std::vector<Vec2> path_;
   Config config_;
+  Clearance clearance_;
   double progress_ = 0.0;
   bool off_path_ = false;
 };

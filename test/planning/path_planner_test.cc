@@ -143,6 +143,42 @@ TEST(PathFollower, ACarrotWithinThePassToleranceMovesOn) {
   EXPECT_GT((s.waypoint - robot).norm(), 1.0) << s.waypoint.transpose();
 }
 
+// Least clearance along a-b, sampled every 1 cm.
+double lineClearance(const PathPlanner& planner, const Vec2& a, const Vec2& b) {
+  double least = 1e9;
+  for (int i = 0; i <= 1000; ++i)
+    least = std::min(least, planner.clearance(a + (b - a) * (i / 1000.0)));
+  return least;
+}
+
+TEST(PathFollower, TheCarrotIsPulledBackUntilTheLineToItClearsAPost) {
+  // 10 m × 6 m at 0.05 m with one single-cell post (a speck of a SLAM map) at (5.0, 3.0);
+  // the path bends 0.6 m round it. The controller heads straight for the carrot: 2.5 m on,
+  // the line to it would graze the post.
+  auto rows = boxRows(200, 120);
+  fill(rows, 100, 60, 101, 61);
+  const GridMap map = textMap(rows, 0.05);
+  const auto planner = makePathPlanner(map, {});
+  const std::vector<Vec2> path = {{2, 3}, {4.2, 3}, {5, 3.6}, {5.8, 3}, {8, 3}};
+  const Vec2 robot(3.5, 3.0);
+  PathFollower blind(path, {2.5, 1.5, 0.3, 1.0});
+  const auto straight = blind.step(robot);
+  EXPECT_LT(lineClearance(*planner, robot, straight.waypoint), 0.2);
+  EXPECT_FALSE(straight.sighted);
+
+  PathFollower follower(path, {2.5, 1.5, 0.3, 1.0},
+                        [&](const Vec2& p) { return planner->clearance(p); });
+  const auto s = follower.step(robot);
+  EXPECT_TRUE(s.sighted);
+  EXPECT_GE(lineClearance(*planner, robot, s.waypoint), 0.45) << s.waypoint.transpose();
+  EXPECT_GE((s.waypoint - robot).norm(), 0.5);  // not so near that control calls it reached
+  EXPECT_DOUBLE_EQ(s.tolerance, 0.2);
+  // Past the post the line is clear again: the full lookahead, the pass tolerance.
+  const auto later = follower.step({5.0, 3.6});
+  EXPECT_FALSE(later.sighted);
+  EXPECT_DOUBLE_EQ(later.tolerance, 1.0);
+}
+
 TEST(PathProjection, DistanceProgressRemaining) {
   const std::vector<Vec2> path = {{0, 0}, {4, 0}, {4, 3}};
   const auto p = projectOntoPath(path, {5.0, 1.0});

@@ -7,6 +7,6 @@ marblebot_library(marblebot_control_eval
 if(TARGET marblebot_sim AND TARGET marblebot_sim_sensors)
   marblebot_executable(marblebot-control-eval
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/control_eval.cc
-    DEPS marblebot_control_eval marblebot_control marblebot_sim PkgConfig::OPENCV
+    DEPS marblebot_control_eval marblebot_control marblebot_sim marblebot_planning PkgConfig::OPENCV
          nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()

@@ -17,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/cli.h"
 #include "common/input_error.h"
@@ -26,6 +27,7 @@
 #include "common/world_picture.h"
 #include "control/control_config.h"
 #include "control/control_loop.h"
+#include "planning/segmentation.h"
 #include "sim/config.h"
 #include "sim/simulator.h"
 #include "tools/eval/control_eval_judging.h"
@@ -37,6 +39,20 @@ namespace ctl = marblebot::control;
 namespace {
 
 constexpr const char* kName = "marblebot-control-eval";
+
+// Room labels from the planner's segmentation (planning/segmentation.h), as a RoomMap.
+mb::RoomMap segmentedRooms(const mb::GridMap& grid) {
+  const marblebot::planning::Segmentation seg = marblebot::planning::segmentRooms(grid);
+  if (seg.rooms > 255) throw std::runtime_error("segmentation: more than 255 rooms");
+  std::vector<std::uint8_t> labels(static_cast<std::size_t>(grid.width()) * grid.height());
+  for (int row = 0; row < grid.height(); ++row) {
+    for (int col = 0; col < grid.width(); ++col) {
+      labels[static_cast<std::size_t>(row) * grid.width() + col] =
+          static_cast<std::uint8_t>(seg.labels.at<int>(row, col));
+    }
+  }
+  return mb::RoomMap(grid.width(), grid.height(), std::move(labels));
+}
 
 struct RunResult {
   const ctl::EvalScenario* scenario = nullptr;
@@ -286,7 +302,11 @@ int main(int argc, char** argv) {
                  "KIND:INDEX, e.g. room:58: run only that scenario, one line per tick");
   app.add_flag("--json", json, "print one JSON object per metric line instead of the table");
   return mb::runMain(kName, app, argc, argv, [&] {
-    const mb::World world = mb::loadWorld(world_path);
+    mb::World world = mb::loadWorld(world_path);
+    // A map with no room labels (a SLAM map) is cut into rooms as the planner does, so that
+    // room goals lie in one room and every doorway is a passage, as on the labelled worlds;
+    // without it the whole map was one room and most goals lay behind walls.
+    if (world.rooms.empty()) world.rooms = segmentedRooms(world.grid);
     mb::sim::SimConfig sim_config =
         sim_config_path.empty() ? mb::sim::SimConfig{} : mb::sim::loadSimConfig(sim_config_path);
     sim_config.camera_enabled = false;  // the controller does not look
