@@ -7,7 +7,7 @@ goal:
   max_age: 1.0                 # s of sim time: an older GOAL (vs the scan's utime) stops the robot
   default_tolerance: 0.3       # m, when the GOAL says 0
   marble_radius: 0.5           # m, nav_goal_t has no radius; the world's marble radius
-  marble_margin: 0.15          # m around the goal marble whose beams are not obstacles
+  marble_margin: 0.35          # m around the goal marble whose beams are not obstacles
 scan:
   timeout: 0.5                 # s of sim time (judged by pose utime) without SCAN: deadman stop
   max_range: 5.0               # m, features saturate here

@@ -16,7 +16,7 @@ struct ScanFeatureConfig {
   double front_half_width = 0.30;  // m; corridor ahead: robot half-width 0.14 + margin
   double side_min_angle = 0.35;    // rad; left sector is [min, max], right its mirror
   double side_max_angle = 1.75;    // rad
-  double exclude_margin = 0.15;    // m added to the marble radius when excluding beams
+  double exclude_margin = 0.35;    // m added to the marble radius when excluding beams
 };
 
 struct ScanFeatures {

@@ -324,6 +324,12 @@ bool Mission::follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal) {
       target_.reset();  // collected, or gone from MARBLES
       return false;
     }
+    if ((robot - it->second.position).norm() < config_.marble_phantom) {
+      log(targetName() + " at " + at(it->second.position) +
+          ": the robot stands on it and nothing was collected: not a marble, given up");
+      giveUpTarget();
+      return false;
+    }
     if ((it->second.position - t.position).norm() > 0.5) {  // a better estimate: replan
       t.position = it->second.position;
       if (!plan(robot, utime, targetName())) {

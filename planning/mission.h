@@ -63,6 +63,10 @@ struct MissionConfig {
   // A sighting whose centre is this close to a wall cannot be a marble (radius 0.5 m,
   // spawned clear of walls) less the fusion's error: a circle fitted to a wall arc.
   double marble_min_clearance = 0.3;  // m
+  // The robot centre this close to a marble's reported centre has driven through where it
+  // should stand (a real one is collected on touch, 0.5 m + half the chassis away): there
+  // is no marble there (a phantom of fusion), given up at once instead of circling on it.
+  double marble_phantom = 0.4;  // m
   SensorFootprint sensors;
   ViewpointConfig viewpoints;
   PathFollower::Config follow{2.5, 1.5, 0.3, 1.0};

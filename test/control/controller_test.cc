@@ -74,6 +74,23 @@ TEST(FuzzyController, WallDeadAheadSlowsDownAndTurnsAway) {
   }
 }
 
+TEST(FuzzyController, APostAgainstTheBumperBacksTheRobotOff) {
+  // A single-pixel post of a SLAM map 3 cm ahead of the bumper (0.22 m from the centre):
+  // turning in place would sweep the chassis corners (0.26 m) into it, so without backing
+  // off the robot stays jammed there (cluttered seed 2: 130 s). A little farther it only
+  // stops and turns, never backs.
+  FuzzyController c(shippedConfig());
+  for (const double y : {0.05, -0.05}) {
+    SyntheticWorld world;
+    world.discs.push_back({{0.275, y}, 0.025});
+    const ControlStep s = stepAt(c, world, waypoint(5.0, 0.0));
+    EXPECT_LT(s.drive.linear, -0.05) << "y=" << y;
+  }
+  SyntheticWorld near;
+  near.discs.push_back({{0.475, 0.05}, 0.025});
+  EXPECT_GE(stepAt(c, near, waypoint(5.0, 0.0)).drive.linear, 0.0);
+}
+
 TEST(FuzzyController, ObstacleAheadLeftTurnsRightAndViceVersa) {
   FuzzyController c(shippedConfig());
   SyntheticWorld left_box;

@@ -188,6 +188,24 @@ TEST_F(SmallWorld, DivertsToASeenMarbleCollectsItAndResumes) {
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u) << "the search went on after the marble";
 }
 
+TEST_F(SmallWorld, AMarbleTheRobotStandsOnIsAPhantomGivenUpAtOnce) {
+  // Fusion keeps reporting a marble where there is none: the robot drives onto the spot
+  // and nothing is collected. It is given up there, not after the replans of a stuck
+  // approach, and the search goes on to the end.
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 phantom(-2.0, -3.0);
+  const Trace run =
+      drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D&) {
+        if (utime >= 10 * kTick) mission.onMarbles(utime, {{7, phantom}});
+      });
+  EXPECT_TRUE(anyLine(run.log,
+                      "marble 7 at (-2.00, -3.00): the robot stands on it and nothing "
+                      "was collected: not a marble, given up"));
+  EXPECT_FALSE(anyLine(run.log, "marble 7: no progress"));
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
+}
+
 TEST_F(SmallWorld, ACandidateIsApproachedButDrivenIntoOnlyOnceConfirmed) {
   // MARBLES carries marble 7 as a candidate (one sensor) until the robot is within 3 m of
   // it, then as confirmed (both sensors): no KIND_MARBLE goal before, and it is collected.
