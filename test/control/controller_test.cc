@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -89,6 +90,20 @@ TEST(FuzzyController, APostAgainstTheBumperBacksTheRobotOff) {
   SyntheticWorld near;
   near.discs.push_back({{0.475, 0.05}, 0.025});
   EXPECT_GE(stepAt(c, near, waypoint(5.0, 0.0)).drive.linear, 0.0);
+}
+
+TEST(FuzzyController, BlockedAheadWithTheWayToTheGoalOpenTurnsToTheGoal) {
+  // Cluttered seed 102 at 300 s: a post 0.45 m ahead, another 0.43 m back-left, the
+  // waypoint (kept in sight by the planner) 0.8 m away 42° to the left. The avoidance
+  // rules for the two posts balanced out and the robot stood for 1,000 s turning at
+  // under 0.2 rad/s; it must turn to the goal's side, in place (nothing within 0.3 m).
+  FuzzyController c(shippedConfig());
+  SyntheticWorld world;
+  world.discs.push_back({{0.5 * std::cos(-0.15), 0.5 * std::sin(-0.15)}, 0.05});
+  world.discs.push_back({{0.48 * std::cos(1.9), 0.48 * std::sin(1.9)}, 0.05});
+  const ControlStep s = stepAt(c, world, waypoint(0.8 * std::cos(0.73), 0.8 * std::sin(0.73)));
+  EXPECT_GT(s.drive.angular, 0.8);
+  EXPECT_LE(s.drive.linear, 0.05);
 }
 
 TEST(FuzzyController, ObstacleAheadLeftTurnsRightAndViceVersa) {
