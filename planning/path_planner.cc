@@ -160,9 +160,34 @@ class GridPlanner final : public PathPlanner {
   std::unique_ptr<Roadmap> roadmap_;
 };
 
+// The preferred radius first, then the robot radius (PlannerConfig::preferred_radius).
+class PreferringPlanner final : public PathPlanner {
+ public:
+  PreferringPlanner(const GridMap& map, const PlannerConfig& config)
+      : PathPlanner(config), wide_(map, widened(config)), narrow_(map, config) {}
+
+  double clearance(const Vec2& world) const override { return narrow_.clearance(world); }
+
+  Path plan(const Vec2& start, const Vec2& goal) const override {
+    Path wide = wide_.plan(start, goal);
+    return wide.ok() ? wide : narrow_.plan(start, goal);
+  }
+
+ private:
+  static PlannerConfig widened(PlannerConfig config) {
+    config.robot_radius = config.preferred_radius;
+    return config;
+  }
+  GridPlanner wide_;
+  GridPlanner narrow_;
+};
+
 }  // namespace
 
 std::unique_ptr<PathPlanner> makePathPlanner(const GridMap& map, const PlannerConfig& config) {
+  if (config.preferred_radius > config.robot_radius) {
+    return std::make_unique<PreferringPlanner>(map, config);
+  }
   return std::make_unique<GridPlanner>(map, config);
 }
 

@@ -36,6 +36,11 @@ const char* plannerKindName(PlannerKind kind);
 struct PlannerConfig {
   PlannerKind kind = PlannerKind::kAStar;
   double robot_radius = 0.35;  // m; cells with less clearance are forbidden
+  // Tried first when above robot_radius: a path on the cells with this much clearance,
+  // else (the goal reachable only through a narrower gap) one with robot_radius. The
+  // fuzzy controller turns away from anything within about 0.42 m, so a gap of 0.8 m
+  // between two posts, open to a 0.35 m radius, held it for good (cluttered seed 102).
+  double preferred_radius = 0.45;  // m
   // Preferred clearance: cells closer than this to a wall cost extra (A*), and smoothing
   // keeps every shortcut at least this far from walls where the original path was.
   double comfort_clearance = 1.0;  // m

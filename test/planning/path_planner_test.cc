@@ -111,6 +111,32 @@ INSTANTIATE_TEST_SUITE_P(Planning, PlannerKinds,
                          ::testing::Values(PlannerKind::kAStar, PlannerKind::kRoadmap),
                          [](const auto& p) { return std::string(plannerKindName(p.param)); });
 
+TEST(PreferredRadius, AWideWayRoundBeatsAGapTheControllerBalksAtButTheGapStaysOpen) {
+  // 10 m × 20 m at 0.05 m, a wall across x = 5 with a 0.8 m slot on the straight line and
+  // a 2 m opening 15 m to the north: the 0.35 m radius fits the slot, 0.45 m does not.
+  auto rows = boxRows(200, 400);
+  fill(rows, 98, 0, 102, 400);
+  fill(rows, 98, 332, 102, 348, '.');  // the slot, y 2.6–3.4
+  auto both = rows;
+  fill(both, 98, 20, 102, 60, '.');  // the opening, y 17–19
+  const Vec2 start(2.0, 3.0), goal(8.0, 3.0);
+
+  PlannerConfig off;
+  off.preferred_radius = 0.0;
+  const Path through = makePathPlanner(textMap(both, 0.05), off)->plan(start, goal);
+  ASSERT_TRUE(through.ok()) << through.reason;
+  EXPECT_LT(through.min_clearance, 0.45) << "without a preference: through the slot";
+
+  const Path round = makePathPlanner(textMap(both, 0.05), PlannerConfig{})->plan(start, goal);
+  ASSERT_TRUE(round.ok()) << round.reason;
+  EXPECT_GE(round.min_clearance, 0.44) << "preferred: round by the opening";
+  EXPECT_GT(round.length, 25.0);
+
+  const Path only = makePathPlanner(textMap(rows, 0.05), PlannerConfig{})->plan(start, goal);
+  ASSERT_TRUE(only.ok()) << "the slot alone still leads there: " << only.reason;
+  EXPECT_LT(only.min_clearance, 0.45);
+}
+
 TEST(PathFollower, CarrotRunsAheadAndProgressNeverGoesBack) {
   const std::vector<Vec2> path = {{0, 0}, {10, 0}, {10, 10}};
   PathFollower follower(path, {2.0, 1.5, 0.3, 1.0});
