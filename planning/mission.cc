@@ -219,7 +219,8 @@ bool Mission::plan(const Vec2& robot, std::int64_t utime, const std::string& wha
         path.reason + "): given up");
     return false;
   }
-  target_->follower.emplace(path.points, config_.follow);
+  target_->follower.emplace(path.points, config_.follow,
+                            [this](const Vec2& p) { return planner_.clearance(p); });
   target_->best_remaining = path.length;
   target_->progress_utime = utime;
   new_path_ = path.points;
@@ -321,6 +322,12 @@ bool Mission::follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal) {
     auto it = marbles_.find(t.id);
     if (it == marbles_.end() || it->second.state != MarbleState::kPending) {
       target_.reset();  // collected, or gone from MARBLES
+      return false;
+    }
+    if ((robot - it->second.position).norm() < config_.marble_phantom) {
+      log(targetName() + " at " + at(it->second.position) +
+          ": the robot stands on it and nothing was collected: not a marble, given up");
+      giveUpTarget();
       return false;
     }
     if ((it->second.position - t.position).norm() > 0.5) {  // a better estimate: replan

@@ -111,6 +111,32 @@ INSTANTIATE_TEST_SUITE_P(Planning, PlannerKinds,
                          ::testing::Values(PlannerKind::kAStar, PlannerKind::kRoadmap),
                          [](const auto& p) { return std::string(plannerKindName(p.param)); });
 
+TEST(PreferredRadius, AWideWayRoundBeatsAGapTheControllerBalksAtButTheGapStaysOpen) {
+  // 10 m × 20 m at 0.05 m, a wall across x = 5 with a 0.8 m slot on the straight line and
+  // a 2 m opening 15 m to the north: the 0.35 m radius fits the slot, 0.45 m does not.
+  auto rows = boxRows(200, 400);
+  fill(rows, 98, 0, 102, 400);
+  fill(rows, 98, 332, 102, 348, '.');  // the slot, y 2.6–3.4
+  auto both = rows;
+  fill(both, 98, 20, 102, 60, '.');  // the opening, y 17–19
+  const Vec2 start(2.0, 3.0), goal(8.0, 3.0);
+
+  PlannerConfig off;
+  off.preferred_radius = 0.0;
+  const Path through = makePathPlanner(textMap(both, 0.05), off)->plan(start, goal);
+  ASSERT_TRUE(through.ok()) << through.reason;
+  EXPECT_LT(through.min_clearance, 0.45) << "without a preference: through the slot";
+
+  const Path round = makePathPlanner(textMap(both, 0.05), PlannerConfig{})->plan(start, goal);
+  ASSERT_TRUE(round.ok()) << round.reason;
+  EXPECT_GE(round.min_clearance, 0.44) << "preferred: round by the opening";
+  EXPECT_GT(round.length, 25.0);
+
+  const Path only = makePathPlanner(textMap(rows, 0.05), PlannerConfig{})->plan(start, goal);
+  ASSERT_TRUE(only.ok()) << "the slot alone still leads there: " << only.reason;
+  EXPECT_LT(only.min_clearance, 0.45);
+}
+
 TEST(PathFollower, CarrotRunsAheadAndProgressNeverGoesBack) {
   const std::vector<Vec2> path = {{0, 0}, {10, 0}, {10, 10}};
   PathFollower follower(path, {2.0, 1.5, 0.3, 1.0});
@@ -141,6 +167,42 @@ TEST(PathFollower, ACarrotWithinThePassToleranceMovesOn) {
   const Vec2 robot(3.6, 0.3);
   const auto s = follower.step(robot);
   EXPECT_GT((s.waypoint - robot).norm(), 1.0) << s.waypoint.transpose();
+}
+
+// Least clearance along a-b, sampled every 1 cm.
+double lineClearance(const PathPlanner& planner, const Vec2& a, const Vec2& b) {
+  double least = 1e9;
+  for (int i = 0; i <= 1000; ++i)
+    least = std::min(least, planner.clearance(a + (b - a) * (i / 1000.0)));
+  return least;
+}
+
+TEST(PathFollower, TheCarrotIsPulledBackUntilTheLineToItClearsAPost) {
+  // 10 m × 6 m at 0.05 m with one single-cell post (a speck of a SLAM map) at (5.0, 3.0);
+  // the path bends 0.6 m round it. The controller heads straight for the carrot: 2.5 m on,
+  // the line to it would graze the post.
+  auto rows = boxRows(200, 120);
+  fill(rows, 100, 60, 101, 61);
+  const GridMap map = textMap(rows, 0.05);
+  const auto planner = makePathPlanner(map, {});
+  const std::vector<Vec2> path = {{2, 3}, {4.2, 3}, {5, 3.6}, {5.8, 3}, {8, 3}};
+  const Vec2 robot(3.5, 3.0);
+  PathFollower blind(path, {2.5, 1.5, 0.3, 1.0});
+  const auto straight = blind.step(robot);
+  EXPECT_LT(lineClearance(*planner, robot, straight.waypoint), 0.2);
+  EXPECT_FALSE(straight.sighted);
+
+  PathFollower follower(path, {2.5, 1.5, 0.3, 1.0},
+                        [&](const Vec2& p) { return planner->clearance(p); });
+  const auto s = follower.step(robot);
+  EXPECT_TRUE(s.sighted);
+  EXPECT_GE(lineClearance(*planner, robot, s.waypoint), 0.45) << s.waypoint.transpose();
+  EXPECT_GE((s.waypoint - robot).norm(), 0.5);  // not so near that control calls it reached
+  EXPECT_DOUBLE_EQ(s.tolerance, 0.2);
+  // Past the post the line is clear again: the full lookahead, the pass tolerance.
+  const auto later = follower.step({5.0, 3.6});
+  EXPECT_FALSE(later.sighted);
+  EXPECT_DOUBLE_EQ(later.tolerance, 1.0);
 }
 
 TEST(PathProjection, DistanceProgressRemaining) {
