@@ -64,7 +64,7 @@ TEST(Coverage, TheLidarSectorLeavesItsBlindSpotBehind) {
 // the cells that GridMap::worldToPixel gives, the rule it replaced, from anywhere, facing
 // anywhere, near the image's edges too (bigworld's map and a small open one).
 TEST(Coverage, CastVisibleMarksWhatWorldToPixelGives) {
-  const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
+  const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/bigworld.yaml");
   for (const GridMap* g : {&world.grid, static_cast<const GridMap*>(nullptr)}) {
     const GridMap small = open(true);
     const GridMap& grid = g ? *g : small;
@@ -100,7 +100,7 @@ TEST(Coverage, CastVisibleMarksWhatWorldToPixelGives) {
 // Each candidate's `sees`: the room's cells an all-round cast from it enters, ascending,
 // each once (bigworld's rooms: the cast names many cells many times).
 TEST(Viewpoints, EachCandidateSeesTheRoomCellsOfItsCastSortedOnce) {
-  const World world = loadWorld(MARBLEBOT_SOURCE_DIR "/worlds/bigworld.yaml");
+  const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/bigworld.yaml");
   const RoomGraph rooms = buildRoomGraph(world);
   const cv::Mat clearance = clearanceMetres(rooms.grid());
   const ViewpointConfig config;
