@@ -228,7 +228,9 @@ int runJudge(Judge& j, const std::string& url) {
   using Clock = std::chrono::steady_clock;
   auto last_pose = Clock::now();
   std::int64_t last_utime = -1;
-  while (!j.done && node.spinOnce(100)) {
+  // A run may be over (a fast lockstep scenario: 0.3 s of wall time) before control's first
+  // HEARTBEAT: it goes on until the garbage is out, so that the counts can be judged.
+  while ((!j.done || (j.garble > 0 && !j.garbage_sent)) && node.spinOnce(100)) {
     if (!j.garbage_sent && j.control_beats > 0) sendGarbage();
     if (j.utime != last_utime) {
       last_utime = j.utime;
