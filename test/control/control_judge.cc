@@ -252,9 +252,15 @@ int runJudge(Judge& j, const std::string& url) {
     }
   }
 
-  // Control's counters after the run: the next HEARTBEAT it sends (1 Hz of wall time).
+  // Control's counters after the run: the next HEARTBEAT it sends (1 Hz of wall time), and
+  // with garbage sent, the HEARTBEATs until they show all of it (a loaded control may beat
+  // before it has drained its queue), within kSilence.
   const std::int64_t beats = j.control_beats;
-  for (auto start = Clock::now(); j.control_beats == beats && Clock::now() - start < kSilence;) {
+  const auto counted = [&j] {
+    return j.control_decode_errors >= 3 * j.garble && j.control_dropped >= j.garble;
+  };
+  for (auto start = Clock::now(); (j.control_beats == beats || (j.garbage_sent && !counted())) &&
+                                  Clock::now() - start < kSilence;) {
     if (!node.spinOnce(100)) break;
   }
   if (j.control_beats == beats && j.failure.empty())
