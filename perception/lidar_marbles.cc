@@ -17,14 +17,13 @@ struct Candidate {
   std::size_t end = 0;
   Circle fixed;  // centre from the fixed-radius fit
   double free_radius = 0.0;
-  double circle_sigma2 = 0.0;  // the fixed-radius fit's residual variance per degree of freedom
 };
 
-// SSE of the best two-line model (split at the point farthest from the chord), per
-// degree of freedom; +inf when the window is too short to tell.
-double twoLineSigma2(std::span<const Vec2> points) {
+// SSE of the best two-line model (split at the point farthest from the chord); 0 when the
+// window is too short to tell (two lines fit four points exactly).
+double twoLineSse(std::span<const Vec2> points) {
   const std::size_t n = points.size();
-  if (n < 5) return std::numeric_limits<double>::infinity();
+  if (n < 5) return 0.0;
   const Vec2 a = points.front(), dir = (points.back() - a).normalized();
   std::size_t k = 1;
   double best = -1.0;
@@ -41,7 +40,7 @@ double twoLineSigma2(std::span<const Vec2> points) {
   // The corner point may belong to either line: take the better split.
   const double with_first = sse(points.subspan(0, k + 1)) + sse(points.subspan(k + 1));
   const double with_second = sse(points.subspan(0, k)) + sse(points.subspan(k));
-  return std::min(with_first, with_second) / static_cast<double>(n - 4);
+  return std::min(with_first, with_second);
 }
 
 double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
@@ -132,7 +131,7 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   const double section = config.sectionRadius();
   const auto kasa = kasa_given ? kasa_given : fitCircleKasa(points);
   if (!kasa) return reject("no Kasa fit");
-  if (std::abs(kasa->radius - section) > 2.0 * config.radius_tolerance * section) {
+  if (std::abs(kasa->radius - section) > config.kasa_tolerance * section) {
     return reject("Kasa radius far off");
   }
   // Cheap tests on the algebraic circle first: it must bulge towards the sensor.
@@ -142,7 +141,6 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
     if ((kasa->centre - sensor).norm() - near < 0.25 * section) return reject("curves away");
   }
   const Circle free = refineCircle(points, *kasa);
-  if (std::abs(free.radius - section) > config.radius_tolerance * section) return reject("radius");
   const Circle fixed = refineCircle(points, free, section);
   if (fixed.rms > config.allowedRms()) return reject("rms");
   // Curvature towards the sensor: the centre lies beyond the nearest arc point.
@@ -150,27 +148,35 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   for (const Vec2& p : points) nearest = std::min(nearest, (p - sensor).norm());
   if ((fixed.centre - sensor).norm() - nearest < 0.5 * section) return reject("curves away");
   if (arcSpan(points, fixed.centre) < config.min_span) return reject("span");
-  // A circle must explain the points much better than one straight line (same number of
-  // parameters: a noisy piece of wall fits a 0.49 m circle nearly as well as a line) and
-  // better than a corner of two lines (per degree of freedom).
+  // The model tests compare residual sums of squares in units of the noise (σ²): a
+  // likelihood-ratio test of nested models with known σ, so that a short noisy arc (five
+  // points at 8 m) is judged by what its points can tell, not by fixed ratios that only
+  // many points meet.
   const double n = static_cast<double>(points.size());
+  const double s2 = std::max(config.noise_sigma, 1e-4) * std::max(config.noise_sigma, 1e-4);
+  auto sse = [n](double rms) { return rms * rms * n; };
+  // The radius: the free fit must not explain the points significantly better than the
+  // section radius does (and never be far off).
+  if (std::abs(free.radius - section) > config.radius_tolerance * section &&
+      (std::abs(free.radius - section) > config.max_radius_tolerance * section ||
+       (sse(fixed.rms) - sse(free.rms)) / s2 > config.radius_chi2))
+    return reject("radius");
+  // A circle must explain the points significantly better than one straight line (same
+  // number of parameters) ...
   const Line line = fitLine(points);
-  if (fixed.rms > config.max_line_ratio * line.rms) return reject("line fits nearly as well");
-  if (line.rms < config.min_line_sigmas * config.noise_sigma) {
+  if ((sse(line.rms) - sse(fixed.rms)) / s2 < config.line_chi2) {
     if (why)
-      *why = "line within noise (line rms " + std::to_string(line.rms) + ", circle " +
+      *why = "line fits nearly as well (line rms " + std::to_string(line.rms) + ", circle " +
              std::to_string(fixed.rms) + ")";
     return std::nullopt;
   }
-  const double circle_sigma2 = fixed.rms * fixed.rms * n / (n - 2.0);
-  // With six points or fewer a two-line model has almost no residual degrees of freedom:
-  // there a circle that explains the points well inside the noise is not overruled.
-  const bool within_noise = points.size() <= 6 && fixed.rms <= 0.8 * config.noise_sigma;
-  if (!within_noise && circle_sigma2 > twoLineSigma2(points)) return reject("corner fits better");
+  // ... and two lines meeting at a corner (two more parameters and the split) must not
+  // explain them significantly better than the circle.
+  if ((sse(fixed.rms) - twoLineSse(points)) / s2 > config.corner_chi2)
+    return reject("corner fits better");
   Candidate c;
   c.fixed = fixed;
   c.free_radius = free.radius;
-  c.circle_sigma2 = circle_sigma2;
   return c;
 }
 
@@ -260,6 +266,27 @@ bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::si
   return false;
 }
 
+// A convex corner of a block seen far away: the window and up to `faces_context` points of
+// its segment beyond each end are explained, within the noise, by two straight faces. A
+// marble's flanking beams leave it; a corner's faces go on past the window, and with them
+// the two-line model gains points that the circle cannot take.
+bool cornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin, std::size_t end,
+                     const LidarMarbleConfig& config) {
+  if (config.faces_context <= 0) return false;
+  const std::size_t k = static_cast<std::size_t>(config.faces_context);
+  const std::size_t b = begin >= k ? begin - k : 0;
+  const std::size_t e = std::min(segment_points.size(), end + k);
+  if (e - b < end - begin + k) return false;  // too little context to tell
+  const std::size_t n = e - b;
+  const double dof = static_cast<double>(n) - 4.0;
+  const double s2 = config.noise_sigma * config.noise_sigma;
+  const double sse = twoLineSse(segment_points.subspan(b, n));
+  // χ² quantile by Wilson–Hilferty: dof (1 − 2/9dof + z √(2/9dof))³.
+  const double a = 2.0 / (9.0 * dof);
+  const double quantile = dof * std::pow(1.0 - a + config.faces_z * std::sqrt(a), 3.0);
+  return sse / s2 < quantile;
+}
+
 }  // namespace
 
 std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
@@ -290,7 +317,7 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
     for (const ScanPoint& p : segments[s]) points.push_back(p.robot);
     const std::size_t n = points.size();
     const KasaSums sums(points);
-    const double kasa_tolerance = 2.0 * config.radius_tolerance * section;
+    const double kasa_tolerance = config.kasa_tolerance * section;
     const double r_min = section - kasa_tolerance, r_max = section + kasa_tolerance;
     const double chord_slack = 0.01 + 5.0 * config.noise_sigma;
     for (std::size_t i = 0; i + min_points <= n; ++i) {
@@ -310,6 +337,7 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
         if (circleRmsLowerBound(algebraic_rms, section, e - i) > config.allowedRms()) continue;
         const auto window = std::span<const Vec2>(points).subspan(i, e - i);
         auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa);
+        if (c && cornerWithFaces(points, i, e, config)) c.reset();
         if (c && !wallRunsInto(segments[s], i, e, c->fixed, sensor_in_robot, config) &&
             !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, open_angles,
                          config)) {

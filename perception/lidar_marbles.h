@@ -6,14 +6,16 @@
 // section radius from Kåsa's algebraic residual; see lidar_marbles.cc), then the arc is
 // fitted (Gauss–Newton, free radius, then the radius held at the section radius) and
 // accepted only when
-//  - the free-radius fit agrees with the section radius,
+//  - the free-radius fit agrees with the section radius (or is not significantly better),
 //  - the residual is small,
 //  - the circle bulges towards the sensor (its centre lies beyond the arc), which rejects
 //    room corners seen from inside,
-//  - a circle explains the points better than two straight lines meeting at a corner
-//    (rejects convex wall corners, door jambs and the obstacle's edges), and
-//  - a circle explains the points clearly better than a straight line, and
-//  - the arc spans enough angle around the centre (a flat piece of wall is no arc), and
+//  - the arc spans enough angle around the centre (a flat piece of wall is no arc),
+//  - a circle explains the points significantly better than a straight line, and two lines
+//    meeting at a corner do not explain them significantly better than the circle (sums of
+//    squares in units of σ²: the tests weigh what the points can tell at this noise),
+//  - two straight faces do not explain the window with two points beyond each end (a
+//    block's corner seen far away, its faces going on past the window),
 //  - no other beam of the sweep sees through the circle (crosses it well inside its edge
 //    and returns from behind it, or not at all), which rejects wall corners the tests
 //    above let pass, and
@@ -34,14 +36,23 @@
 namespace marblebot::perception {
 
 struct LidarMarbleConfig {
-  double sphere_radius = 0.5;      // m
-  double beam_height = 0.4;        // m above the floor (laser_scan_t::mount_height)
-  double noise_sigma = 0.01;       // m, expected range noise
-  double radius_tolerance = 0.25;  // free-fit radius within ±25 % of the section radius
-  double rms_base = 0.012;         // m; allowed RMS = rms_base + 1.5 × noise_sigma
-  double min_span = 0.8;           // rad (46°), arc angle around the centre
-  double max_line_ratio = 0.6;     // circle RMS must be below this fraction of a line fit's
-  double min_line_sigmas = 1.5;    // ... and a line must miss the points by this many σ (RMS)
+  double sphere_radius = 0.5;   // m
+  double beam_height = 0.4;     // m above the floor (laser_scan_t::mount_height)
+  double noise_sigma = 0.01;    // m, expected range noise
+  double rms_base = 0.012;      // m; allowed RMS = rms_base + 1.5 × noise_sigma
+  double min_span = 0.8;        // rad (46°), arc angle around the centre
+  double kasa_tolerance = 0.5;  // the algebraic (Kåsa) screen: radius within ±50 %
+  // The model tests weigh residual sums of squares (SSE) in units of σ² (likelihood ratios
+  // with a known noise), so that short far arcs are judged by what their points can tell.
+  // Tuned on seeds 1–5 (docs/benchmarks.md, Lidar marbles at σ = 0.03).
+  double radius_tolerance = 0.25;     // free-fit radius within ±25 % of the section radius,
+  double max_radius_tolerance = 0.5;  // or within ±50 % and (SSE fixed − SSE free) / σ²
+  double radius_chi2 = 6.6;           // at most this (χ²₁, 99 %): no clearly other radius
+  double line_chi2 = 10.0;            // (SSE line − SSE circle) / σ² at least this
+  double corner_chi2 = 5.0;           // (SSE circle − SSE two lines) / σ² at most this
+  int faces_context = 2;  // points beyond each end for the corner-with-faces test (0: off)
+  double faces_z = 0.0;   // ... two lines explaining window + context below this χ² quantile
+                          // (z-score: 0 = the median) make it a block's corner
   double look_through_base =
       0.02;  // m: look-through depth (+ 3σ); rays within half of it + σ of the edge are not judged
   double wall_cut_base =

@@ -119,6 +119,35 @@ TEST(LidarMarbles, NoisyMarblesStillFound) {
   }
 }
 
+// At σ = 0.03 a marble 6–8 m away gives five to eight beams: the model tests weigh what
+// so few points can tell (sums of squares in σ²), where fixed ratios of RMS missed most.
+TEST(LidarMarbles, FarMarblesAtHighNoiseAreMostlyFound) {
+  int found = 0, tries = 0;
+  for (double d : {6.0, 7.0, 8.0})
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      const Vec2 centre(d, 0.2 * d);
+      SyntheticWorld world{{}, {{centre, kSection}}};
+      const auto marbles = detect(world, Pose2D{}, 0.03, seed);
+      ++tries;
+      found += marbles.size() == 1 && (marbles[0].world - centre).norm() < 0.15;
+    }
+  EXPECT_GE(found, 27) << "of " << tries;
+}
+
+// A 1 m block seen across its corner from far away at σ = 0.03: five to eight points on
+// two faces fit a 0.49 m circle within the noise; the faces going on past the window tell
+// it from a marble, whose flanking beams leave it.
+TEST(LidarMarbles, AFarBlockCornerAtHighNoiseIsNoMarble) {
+  const double h = 0.5 * std::sqrt(2.0);  // the block's half diagonal
+  for (double d : {5.0, 6.5, 8.0}) {
+    // A square of side 1 m turned 45°, its nearest corner towards the sensor.
+    const Vec2 c(d, 0.0), n(c.x() - h, 0), s(c.x(), -h), f(c.x() + h, 0), w(c.x(), h);
+    SyntheticWorld world{{{n, s}, {s, f}, {f, w}, {w, n}}, {}};
+    for (unsigned seed = 1; seed <= 10; ++seed)
+      EXPECT_TRUE(detect(world, Pose2D{}, 0.03, seed).empty()) << d << " seed " << seed;
+  }
+}
+
 // A marble stops every beam that crosses it: a beam with no return through the middle of
 // the arc's circle (a wall end seen against open space fitted by a circle) rejects it; an
 // open beam beside the circle, or grazing its edge, does not.

@@ -232,9 +232,11 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
       for (const ScanPoint& p : scanPoints(data.scan, pose))
         if (std::abs((p.world - m.position).norm() - 0.49) < 0.1) arc.push_back(p.robot);
       const Vec2 rb = toParent(inverse(pose), m.position);
+      LidarMarbleConfig used = config;  // the σ the detector used for this sweep
+      used.noise_sigma = result.noise_sigma;
       std::cerr << "lidar miss at " << rb.x() << " " << rb.y() << ": range "
                 << (m.position - pose.position()).norm() << " beams " << n << " at_wall " << at_wall
-                << " points " << arc.size() << ": " << explainArc(arc, data.scan.mount, config)
+                << " points " << arc.size() << ": " << explainArc(arc, data.scan.mount, used)
                 << "\n";
       LidarMarble truth;
       truth.world = m.position;
