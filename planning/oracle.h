@@ -39,13 +39,15 @@ class Oracle {
 
   bool freeAt(const Vec2& p) const;
   double resolution() const { return res_; }
+  // Whether the segment a -> b stays in free C-space: every fine cell it enters is free,
+  // and where it passes exactly through a cell corner, both cells beside it too.
+  bool lineOfSight(const Vec2& a, const Vec2& b) const;
 
  private:
   struct Search;
   int index(int col, int row) const { return row * w_ + col; }
   std::optional<int> cellOf(const Vec2& p) const;  // snapped free fine cell
   Vec2 centre(int i) const;
-  bool lineOfSight(const Vec2& a, const Vec2& b) const;
   // Lazy Theta* from `source`; stops when every cell in `stop_at` is closed (all if empty).
   Search run(const Vec2& source, int source_cell, const std::vector<int>& stop_at,
              const Vec2* heuristic_goal) const;

@@ -65,6 +65,39 @@ TEST(Oracle, StraightWhereThereIsLineOfSightAndNoneThroughWalls) {
   EXPECT_NEAR(many[2].value_or(-1), 0.0, 1e-9);
 }
 
+// Lines of sight on a 1 m grid with no C-space margin, so the cells are the text's.
+const OracleConfig kBareCells{0.0, 1, 0.1};
+
+// A segment through the corner two wall cells share diagonally enters neither cell, but
+// a disc could not pass: no line of sight. With both of them free it is one.
+TEST(Oracle, NoLineOfSightThroughTheCornerOfTwoDiagonalWallCells) {
+  auto rows = boxRows(8, 8);
+  const Vec2 a(2.5, 2.5), b(5.5, 5.5);  // along y = x, through the corners (3, 3) and (4, 4)
+  EXPECT_TRUE(Oracle(textMap(rows, 1.0), kBareCells).lineOfSight(a, b));
+  rows[3][3] = '#';  // x in [3, 4), y in [4, 5)
+  rows[4][4] = '#';  // x in [4, 5), y in [3, 4)
+  EXPECT_FALSE(Oracle(textMap(rows, 1.0), kBareCells).lineOfSight(a, b));
+  EXPECT_FALSE(Oracle(textMap(rows, 1.0), kBareCells).lineOfSight(b, a));
+}
+
+// A steep segment leaves its first column only after three rows: the wall cells beside
+// its start, which it never enters, do not block it; a segment that does enter them is
+// blocked. Both directions along x.
+TEST(Oracle, ASteepLineOfSightPassesTheWallBesideItsStart) {
+  auto rows = boxRows(8, 10);
+  for (int r : {6, 7, 8}) rows[r][3] = '#';  // x in [3, 4), y in [1, 4)
+  const Oracle right(textMap(rows, 1.0), kBareCells);
+  EXPECT_TRUE(right.lineOfSight({2.5, 1.5}, {3.4, 7.5}));  // crosses x = 3 at y = 4.83
+  EXPECT_TRUE(right.lineOfSight({3.4, 7.5}, {2.5, 1.5}));
+  EXPECT_FALSE(right.lineOfSight({2.5, 1.5}, {4.5, 7.5}));  // crosses x = 3 at y = 3
+  auto mirrored = boxRows(8, 10);
+  for (int r : {6, 7, 8}) mirrored[r][4] = '#';  // x in [4, 5), y in [1, 4)
+  const Oracle left(textMap(mirrored, 1.0), kBareCells);
+  EXPECT_TRUE(left.lineOfSight({5.5, 1.5}, {4.6, 7.5}));
+  EXPECT_TRUE(left.lineOfSight({4.6, 7.5}, {5.5, 1.5}));
+  EXPECT_FALSE(left.lineOfSight({5.5, 1.5}, {3.5, 7.5}));
+}
+
 std::vector<std::vector<double>> euclidean(const std::vector<Vec2>& p) {
   std::vector<std::vector<double>> d(p.size(), std::vector<double>(p.size()));
   for (std::size_t i = 0; i < p.size(); ++i) {
