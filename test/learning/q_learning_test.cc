@@ -51,6 +51,29 @@ TEST(QLearning, TriangleOptimum) {
   EXPECT_EQ(q.policy().order, (std::vector<int>{1, 2, 3}));
 }
 
+// An episode's statistics: on the triangle every two-move episode is one of the two orders
+// worked out by hand (graphs.h), its reward their sum and its discounted reward r0 + γ r1.
+TEST(QLearning, EpisodeStatsOfATwoMoveEpisodeAreTheHandWorkedSums) {
+  const ml::RoomMdp mdp(ml::testing::triangle());
+  ml::QParams params;
+  params.seed = 3;
+  ml::QLearner q(mdp, params);
+  q.train(5000);
+  int two_move = 0;
+  for (int i = 0; i < 50; ++i) {
+    const ml::EpisodeStats e = q.episode();
+    if (e.steps != 2) continue;
+    ++two_move;
+    if (e.reward == 27.0) {
+      EXPECT_NEAR(e.discounted_reward, 9.0 + 0.9 * 18.0, 1e-9);  // 1 → 2 → 3
+    } else {
+      EXPECT_NEAR(e.reward, 24.0, 1e-9);
+      EXPECT_NEAR(e.discounted_reward, 16.0 + 0.9 * 8.0, 1e-9);  // 1 → 3 → 2
+    }
+  }
+  EXPECT_GE(two_move, 40);  // ε = 0.05 strays now and then; the greedy path has two moves
+}
+
 TEST(Plan, BeyondSixteenRoomsTheHeuristicPlans) {
   ml::RoomGraphSpec spec;
   spec.start = 1;
