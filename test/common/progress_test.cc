@@ -107,6 +107,30 @@ TEST(Progress, TerminalRedrawsOneLineAndKeepsLogLinesAboveIt) {
             "\r\x1b[K" + bar1 + "\r\x1b[Ka warning\n\r\x1b[K" + bar1 + "\r\x1b[K" + bar2 + "\n");
 }
 
+// A terminal bar is redrawn at most every redraw_interval_s (0.2 s by default): steps in
+// between only count, until the interval has passed or the work is done.
+TEST(Progress, TerminalRedrawsAtMostEveryInterval) {
+  Harness h;
+  {
+    Progress::Options o;
+    o.terminal = true;
+    o.bar_width = 4;
+    Progress p = h.make(4, o);
+    h.now += 1;
+    p.step();  // the first bar: drawn at once
+    h.now += 0.1;
+    p.step();  // 0.1 s later: not redrawn
+    h.now += 0.15;
+    p.step();  // 0.25 s after the last bar: redrawn
+    h.now += 0.05;
+    p.step();  // done: drawn whatever the interval
+  }
+  const std::string bar1 = "eval [#...] 1/4 trials, 25 %, 0:01 elapsed, 0:03 left";
+  const std::string bar3 = "eval [###.] 3/4 trials, 75 %, 0:01 elapsed, 0:00 left";
+  const std::string bar4 = "eval [####] 4/4 trials, 100 %, 0:01 elapsed, done";
+  EXPECT_EQ(h.out.str(), "\r\x1b[K" + bar1 + "\r\x1b[K" + bar3 + "\r\x1b[K" + bar4 + "\n");
+}
+
 TEST(Progress, Durations) {
   EXPECT_EQ(Progress::formatDuration(0), "0:00");
   EXPECT_EQ(Progress::formatDuration(59.6), "1:00");
