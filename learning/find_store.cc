@@ -193,18 +193,17 @@ std::map<int, int> FindStore::totals(const std::string& world) const {
 
 std::map<int, double> roomProbabilities(const std::map<int, int>& finds,
                                         const std::map<int, double>& areas, double prior_strength) {
-  double total_area = 0.0, found = 0.0;
+  double total_area = 0.0;
   for (const auto& [room, area] : areas) total_area += area;
-  for (const auto& [room, n] : finds) {
-    if (areas.count(room)) found += n;
-  }
   std::map<int, double> density;
   double sum = 0.0;
   for (const auto& [room, area] : areas) {
     const auto it = finds.find(room);
     const double n = it == finds.end() ? 0.0 : it->second;
     const double alpha = total_area > 0.0 ? prior_strength * area / total_area : 0.0;
-    const double share = (n + alpha) / std::max(1e-12, found + prior_strength);
+    // The room's share of the finds is (n + α) / (finds + prior); the common denominator
+    // goes in the normalisation below.
+    const double share = n + alpha;
     density[room] = area > 0.0 ? share / area : 0.0;
     sum += density[room];
   }
