@@ -216,5 +216,16 @@ TEST(PathProjection, DistanceProgressRemaining) {
   EXPECT_EQ(lookaheadPoint(path, {2.0, -1.0}, 30.0), Vec2(4, 3));
 }
 
+// A point as near to a later leg of the path as to an earlier one projects onto the
+// earlier: the follower must not skip ahead along a U-shaped path.
+TEST(PathProjection, ATieGoesToTheEarlierPartOfThePath) {
+  const std::vector<Vec2> path = {{0, 0}, {4, 0}, {4, 2}, {0, 2}};
+  const auto p = projectOntoPath(path, {1.0, 1.0});  // 1 m from the first and the last leg
+  EXPECT_EQ(p.segment, 0u);
+  EXPECT_NEAR(p.progress, 1.0, 1e-12);
+  EXPECT_NEAR(p.remaining, 9.0, 1e-12);
+  EXPECT_NEAR((lookaheadPoint(path, {1.0, 1.0}, 1.0) - Vec2(2.0, 0.0)).norm(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace marblebot::planning
