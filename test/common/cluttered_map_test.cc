@@ -29,8 +29,18 @@ TEST(ClutteredMap, SameSeedSameMapOtherSeedAnother) {
   EXPECT_GT(a.furniture, 5);
 }
 
-// (Regenerating the 1200 x 1000 map takes seconds of CPU, too long for ctest: that it is
-// seed 1's is checked by `tools/make-cluttered-world && git diff --stat worlds/`.)
+// The committed world is what `tools/make-cluttered-world` makes: seed 1 at the default
+// parameters, pixel for pixel (the generator promises the same image on any platform). Any
+// change to the generator that changes it must come with the regenerated world. About 6 s
+// of CPU.
+TEST(ClutteredMap, RegeneratingSeedOneGivesTheCommittedWorld) {
+  const cv::Mat committed = cv::imread(worlds() + "cluttered.png", cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(committed.empty());
+  const GeneratedMap generated = makeClutteredMap(ClutteredMapParams{});
+  EXPECT_TRUE(same(generated.image, committed))
+      << "worlds/cluttered.png is not seed 1's map: run tools/make-cluttered-world";
+}
+
 TEST(ClutteredMap, TheCommittedWorldIsLargeUnlabelledAndEveryMarblePlaceIsReachable) {
   const cv::Mat committed = cv::imread(worlds() + "cluttered.png", cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(committed.empty());
