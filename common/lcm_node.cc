@@ -138,8 +138,12 @@ void LcmNode::watchSim(double silence_s) {
     state_ = state_before_silence_;
     logInfo("marblebot-sim is back");
   };
-  // Raw, so these bookkeeping subscriptions do not count as the node's inputs.
+  // Raw, so these bookkeeping subscriptions do not count as the node's inputs. POSE_TRUTH
+  // too: the sim publishes it every tick, in every mode, and a node that starts after the
+  // sim's last 1 Hz beat would otherwise not know of a sim that ran a few lockstep seconds
+  // and died before its next beat (seen in integration.fault_sim_lost under load).
   subscribeRaw("SIM_STATUS", [heard](const lcm::ReceiveBuffer*) { heard(); });
+  subscribeRaw("POSE_TRUTH", [heard](const lcm::ReceiveBuffer*) { heard(); });
   subscribeRaw("HEARTBEAT", [heard](const lcm::ReceiveBuffer* buffer) {
     heartbeat_t beat;
     if (beat.decode(buffer->data, 0, buffer->data_size) >= 0 && beat.node == "marblebot-sim" &&

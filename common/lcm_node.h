@@ -145,10 +145,10 @@ class LcmNode {
   // realtime node calls it before acting, so that it acts on the newest input only.
   int drain();
 
-  // Watches for the simulator: once it has been heard (HEARTBEAT of marblebot-sim or
-  // SIM_STATUS), silence for `silence_s` of wall time is logged once and the node's state
-  // becomes "waiting_for_sim" (in HEARTBEAT) until it is heard again. The node keeps
-  // blocking in spinOnce meanwhile: waiting costs no CPU. A liveness check, so wall time.
+  // Watches for the simulator: once it has been heard (HEARTBEAT of marblebot-sim,
+  // SIM_STATUS or POSE_TRUTH), silence for `silence_s` of wall time is logged once and the node's
+  // state becomes "waiting_for_sim" (in HEARTBEAT) until it is heard again. The node keeps blocking
+  // in spinOnce meanwhile: waiting costs no CPU. A liveness check, so wall time.
   void watchSim(double silence_s = 3.0);
   bool simSilent() const { return sim_silent_; }
 

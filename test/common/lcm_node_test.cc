@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <marblebot/drive_command_t.hpp>
 #include <marblebot/heartbeat_t.hpp>
+#include <marblebot/pose2d_t.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -94,6 +96,25 @@ TEST(LcmNode, HandlerExceptionsAreCountedAsDroppedAndDoNotStopTheNode) {
   EXPECT_EQ(countLines(log, "handler failed"), 3) << log;
   EXPECT_EQ(countLines(log, "tick 0 rejected"), 1) << log;
   EXPECT_EQ(countLines(log, "tick 3 rejected"), 0) << log;
+}
+
+// A node that knew the sim only through its POSE_TRUTH (started after the sim's last 1 Hz
+// beat, during a fast lockstep run) still notices when the sim falls silent.
+TEST(LcmNode, ASimHeardOnlyThroughPoseTruthIsMissedWhenItFallsSilent) {
+  LcmNode node("test-node", "memq://");
+  std::vector<std::string> states;
+  node.subscribe<heartbeat_t>("HEARTBEAT", [&](const heartbeat_t& m) {
+    if (m.node == "test-node") states.push_back(m.state);
+  });
+  node.watchSim(0.05);
+  node.publish("POSE_TRUTH", pose2d_t{});
+  // Wall time must pass for the silence; bounded, and done as soon as the state says so.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (states.empty() || states.back() != "waiting_for_sim"))
+    node.spinOnce(10);
+  ASSERT_FALSE(states.empty());
+  EXPECT_EQ(states.back(), "waiting_for_sim");
 }
 
 TEST(LcmUrl, FlagThenEnvironmentThenDefault) {
