@@ -6,6 +6,7 @@
 
 #include "graphs.h"
 #include "learning/dp.h"
+#include "learning/heuristic.h"
 #include "learning/plan.h"
 
 namespace ml = marblebot::learning;
@@ -72,6 +73,19 @@ TEST(QLearning, EpisodeStatsOfATwoMoveEpisodeAreTheHandWorkedSums) {
     }
   }
   EXPECT_GE(two_move, 40);  // ε = 0.05 strays now and then; the greedy path has two moves
+}
+
+// The heuristic on the triangle, by hand (graphs.h): the shortest way from room 1 to
+// room 3 crosses room 2 (1 + 2 < 4), so the greedy walk to the rich room 3 earns
+// 9 + 0.9 · 18 = 25.2 (rate 25.2 / (1 − 0.81), against 9 / (1 − 0.9) for room 2 alone):
+// the optimum at once, scored as the MDP's return, with nothing left to improve.
+TEST(Heuristic, OnTheTriangleTheGreedyWalkIsScoredByItsReturn) {
+  const ml::RoomMdp mdp(ml::testing::triangle());
+  const ml::HeuristicResult h = ml::solveHeuristic(mdp);
+  EXPECT_NEAR(h.greedy_return, 25.2, 1e-9);
+  EXPECT_EQ(h.improvements, 0);
+  EXPECT_NEAR(h.rollout.discounted_return, 25.2, 1e-9);
+  EXPECT_EQ(h.rollout.order, (std::vector<int>{1, 2, 3}));
 }
 
 TEST(Plan, BeyondSixteenRoomsTheHeuristicPlans) {
