@@ -3,8 +3,9 @@
 // partitions, furniture (desks, tables drawn as legs, chairs as leg dots, shelves,
 // cabinets, pillars, boxes), walls drawn a little off axis, ragged wall edges, an unknown
 // fringe and speckle; and a tiny walled arena. Both are seeded: the same parameters and
-// seed give the same image, pixel for pixel, on any platform (common/rng.h, OpenCV's
-// integer rasterisers).
+// seed give the same image, pixel for pixel, from the same compiler (common/rng.h, OpenCV's
+// integer rasterisers); clang-14 at -O1 draws another image than GCC from the same seed
+// (test/common/cluttered_map_test.cc).
 //
 // The images use map_server's SLAM grey levels: 254 free, 0 occupied, 205 unknown
 // (outside the building). Every place a marble could spawn (clearance above the marble
