@@ -54,8 +54,13 @@ PathFollower::PathFollower(std::vector<Vec2> path, Config config, Clearance clea
     : path_(std::move(path)), config_(config), clearance_(std::move(clearance)) {}
 
 double PathFollower::lineClearance(const Vec2& a, const Vec2& b) const {
-  constexpr double kStep = 0.05;  // m: a cell of the finest project maps
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kStep)));
+  constexpr double kStep = 0.05;         // m: a cell of the finest project maps
+  constexpr double kMaxLength = 1000.0;  // m: longer than any map
+  // A line from an absurd pose (a pose at 1e40 m, found by fuzz_planner_messages) has no
+  // known clearance: zero, so the carrot is pulled back, and no int overflow or endless walk.
+  const double length = (b - a).norm();
+  if (!(length <= kMaxLength)) return 0.0;
+  const int n = std::max(1, static_cast<int>(std::ceil(length / kStep)));
   double least = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= n; ++i) least = std::min(least, clearance_(a + (b - a) * (i / double(n))));
   return least;
