@@ -43,6 +43,12 @@ double twoLineSse(std::span<const Vec2> points) {
   return std::min(with_first, with_second);
 }
 
+// σ² of the model tests, in m² (floored, so that a σ of 0 cannot divide by zero).
+double noiseVariance(const LidarMarbleConfig& config) {
+  const double sigma = std::max(config.noise_sigma, 1e-4);
+  return sigma * sigma;
+}
+
 double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
   const Vec2 a = points.front() - centre, b = points.back() - centre;
   return std::abs(angleDiff(std::atan2(a.y(), a.x()), std::atan2(b.y(), b.x())));
@@ -153,7 +159,7 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   // points at 8 m) is judged by what its points can tell, not by fixed ratios that only
   // many points meet.
   const double n = static_cast<double>(points.size());
-  const double s2 = std::max(config.noise_sigma, 1e-4) * std::max(config.noise_sigma, 1e-4);
+  const double s2 = noiseVariance(config);
   auto sse = [n](double rms) { return rms * rms * n; };
   // The radius: the free fit must not explain the points significantly better than the
   // section radius does (and never be far off).
@@ -279,7 +285,7 @@ bool cornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin, st
   if (e - b < end - begin + k) return false;  // too little context to tell
   const std::size_t n = e - b;
   const double dof = static_cast<double>(n) - 4.0;
-  const double s2 = config.noise_sigma * config.noise_sigma;
+  const double s2 = noiseVariance(config);
   const double sse = twoLineSse(segment_points.subspan(b, n));
   // χ² quantile by Wilson–Hilferty: dof (1 − 2/9dof + z √(2/9dof))³.
   const double a = 2.0 / (9.0 * dof);
