@@ -223,6 +223,29 @@ bool seenThrough(const std::vector<Segment>& segments, std::size_t segment, std:
   return false;
 }
 
+// The far view of a face running into the window: only one or two points lie beyond the
+// window's end, too few for a line of their own, so the window's `short_face_points` end
+// points join them. If all of them lie on one line within the noise and that line cuts the
+// circle (as `wallRunsInto` judges it), the window is the end of a face, a block's corner
+// seen from 7-10 m. A marble's arc bends too sharply at its silhouette for its end points
+// and a wall point beside it to be straight, unless the noise hides the bend.
+bool shortFaceCuts(std::span<const ScanPoint> segment, std::size_t begin, std::size_t end, int side,
+                   const std::vector<Vec2>& beyond, const Circle& circle, const Vec2& sensor,
+                   double cut, const LidarMarbleConfig& config) {
+  if (config.short_face_points <= 0 || beyond.empty()) return false;
+  std::vector<Vec2> face = beyond;
+  const long step = side == 0 ? -1 : 1;
+  for (long k = side == 0 ? long(begin) : long(end) - 1;
+       k >= long(begin) && k < long(end) && face.size() < beyond.size() + config.short_face_points;
+       k -= step)
+    face.push_back(segment[std::size_t(k)].robot);
+  if (face.size() < 3) return false;
+  const Line line = fitLine(face);
+  if (line.rms > 0.005 + 1.5 * config.noise_sigma) return false;  // not straight: no face
+  const double sensor_side = line.distance(sensor) >= 0.0 ? 1.0 : -1.0;
+  return sensor_side * line.distance(circle.centre) < cut;
+}
+
 // A wall face that runs on into the window: beyond one end of the window, in the same
 // segment, the points leave the circle and lie on a straight line; if that line, extended,
 // passes through the circle (or has the centre on its far side) and the window's own points
@@ -254,7 +277,11 @@ bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::si
     beyond.clear();
     for (; inside(i) && beyond.size() < 6; i += step)
       beyond.push_back(segment[std::size_t(i)].robot);
-    if (beyond.size() < 3) continue;
+    if (beyond.size() < 3) {
+      if (shortFaceCuts(segment, begin, end, side, beyond, circle, sensor, cut, config))
+        return true;
+      continue;
+    }
     const Line line = fitLine(beyond);
     if (line.rms > 0.005 + 1.5 * sigma) continue;  // not straight: no wall
     // Signed distance of the centre from the line, positive on the sensor's side.
@@ -289,7 +316,11 @@ bool cornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin, st
   const double sse = twoLineSse(segment_points.subspan(b, n));
   // χ² quantile by Wilson–Hilferty: dof (1 − 2/9dof + z √(2/9dof))³.
   const double a = 2.0 / (9.0 * dof);
-  const double quantile = dof * std::pow(1.0 - a + config.faces_z * std::sqrt(a), 3.0);
+  // Context on both sides is what a corner gives and a marble rarely does (a marble
+  // touches one wall far more often than two): a looser quantile there costs little.
+  const bool both_sides = b < begin && e > end;
+  const double z = both_sides ? config.faces_z_both_sides : config.faces_z;
+  const double quantile = dof * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
   return sse / s2 < quantile;
 }
 

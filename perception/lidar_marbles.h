@@ -48,11 +48,14 @@ struct LidarMarbleConfig {
   double radius_tolerance = 0.25;     // free-fit radius within ±25 % of the section radius,
   double max_radius_tolerance = 0.5;  // or within ±50 % and (SSE fixed − SSE free) / σ²
   double radius_chi2 = 6.6;           // at most this (χ²₁, 99 %): no clearly other radius
-  double line_chi2 = 10.0;            // (SSE line − SSE circle) / σ² at least this
+  double line_chi2 = 5.0;             // (SSE line − SSE circle) / σ² at least this
   double corner_chi2 = 5.0;           // (SSE circle − SSE two lines) / σ² at most this
   int faces_context = 2;  // points beyond each end for the corner-with-faces test (0: off)
   double faces_z = 0.0;   // ... two lines explaining window + context below this χ² quantile
                           // (z-score: 0 = the median) make it a block's corner
+  double faces_z_both_sides = 2.0;  // ... the quantile when the context is on both sides
+  int short_face_points = 3;  // window end points that, with the 1–2 points beyond them, may
+                              // be a wall face cutting the circle (0: off)
   double look_through_base =
       0.02;  // m: look-through depth (+ 3σ); rays within half of it + σ of the edge are not judged
   double wall_cut_base =

@@ -32,10 +32,17 @@ NoiseEstimate estimateRangeNoise(const std::vector<Segment>& segments) {
   NoiseEstimate estimate;
   estimate.samples = static_cast<int>(residuals.size());
   if (residuals.empty()) return estimate;
-  auto middle = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
-  std::nth_element(residuals.begin(), middle, residuals.end());
-  // median |N(0, s²)| = 0.6745 s, and s² = 1.5 σ² for the residual above.
-  estimate.sigma = *middle / (0.6745 * std::sqrt(1.5));
+  // A trimmed mean of squares: the 80 % smallest |residual| (corners, wall ends and marble
+  // arcs are in the rest), scaled by E[X² | |X| < z] = 1 − 2 z φ(z) / 0.8 = 0.43772 of a
+  // normal cut at its 80 % point z = 1.28155. Its spread from sweep to sweep is about 0.6
+  // of the median's, whose wide tails let a few sweeps loosen every fit test.
+  auto cut = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() * 4 / 5);
+  std::nth_element(residuals.begin(), cut, residuals.end());
+  double sum = 0.0;
+  for (auto r = residuals.begin(); r != cut; ++r) sum += *r * *r;
+  const double kept = static_cast<double>(std::max<std::ptrdiff_t>(1, cut - residuals.begin()));
+  // s² = 1.5 σ² for the residual above.
+  estimate.sigma = std::sqrt(sum / kept / (0.43772 * 1.5));
   return estimate;
 }
 

@@ -4,8 +4,8 @@
 // never known to the node. Along a wall, three consecutive beams see one straight line, so
 // the middle beam's range minus the range at which its ray meets the chord through its
 // neighbours is pure noise: n_i − (n_{i−1} + n_{i+1}) / 2 at normal incidence, of variance
-// 1.5 σ². Corners and marble arcs are few beams of a sweep; the median of |residual| is
-// robust to them.
+// 1.5 σ². Corners and marble arcs are few beams of a sweep; a trimmed mean of squares (the
+// 80 % smallest |residual|) is robust to them and spreads less than the median would.
 #pragma once
 
 #include <vector>

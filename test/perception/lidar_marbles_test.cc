@@ -148,6 +148,63 @@ TEST(LidarMarbles, AFarBlockCornerAtHighNoiseIsNoMarble) {
   }
 }
 
+// The same block, axis-aligned and seen from 6–9.8 m at up to 43° off its diagonal (most of
+// the far corner detections left on the tuning seeds): one face shows three to five points,
+// the other one to three. Where only a point or two lie beyond the window, they and the
+// window's end points make a short face that cuts the circle (short_face_points).
+int farBlockDetections(const LidarMarbleConfig& base) {
+  int detections = 0;
+  for (double d : {6.0, 7.0, 8.0, 9.0, 9.8})
+    for (double off : {0.0, 0.15, 0.3, 0.45, 0.6, 0.75}) {
+      // The block's corner nearest the sensor, at range d in the direction that sees the
+      // block at `off` rad from its diagonal.
+      const double bearing = off - M_PI / 4;
+      const Vec2 near = d * Vec2(std::cos(bearing), std::sin(bearing));
+      const Vec2 a = near, b = near + Vec2(1, 0), c = near + Vec2(1, 1), e = near + Vec2(0, 1);
+      SyntheticWorld world{{{a, b}, {b, c}, {c, e}, {e, a}}, {}};
+      for (unsigned seed = 1; seed <= 20; ++seed) {
+        const Scan scan = makeScan(world, Pose2D{}, 0.03, seed);
+        const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+        LidarMarbleConfig config = base;
+        config.noise_sigma = 0.03;
+        detections += static_cast<int>(
+            detectLidarMarbles(segments, scan.mount, Pose2D{}, config, noReturnAngles(scan))
+                .size());
+      }
+    }
+  return detections;
+}
+
+TEST(LidarMarbles, AFarBlockSeenOffItsDiagonalIsRarelyAMarble) {
+  // Without the short-face test: 17 of 600.
+  EXPECT_LE(farBlockDetections(LidarMarbleConfig{}), 2) << "of 600 sweeps";
+}
+
+// The 45° block of AFarBlockCornerAtHighNoiseIsNoMarble, 4–7 m away and up to 0.3 rad off the
+// sensor's axis, with the short-face test off: the faces test's quantile for context on both sides
+// alone rejects its corner (with the one-sided quantile there, 6 of 400 sweeps give a marble).
+TEST(LidarMarbles, ContextOnBothSidesOfABlockCornerRejectsIt) {
+  const double h = 0.5 * std::sqrt(2.0);
+  LidarMarbleConfig config;
+  config.short_face_points = 0;
+  config.noise_sigma = 0.03;
+  int detections = 0;
+  for (double d : {4.0, 5.0, 6.0, 7.0})
+    for (double off : {-0.3, -0.15, 0.0, 0.15, 0.3}) {
+      const Vec2 c = d * Vec2(std::cos(off), std::sin(off));
+      const Vec2 n(c.x() - h, c.y()), s(c.x(), c.y() - h), f(c.x() + h, c.y()), w(c.x(), c.y() + h);
+      SyntheticWorld world{{{n, s}, {s, f}, {f, w}, {w, n}}, {}};
+      for (unsigned seed = 1; seed <= 20; ++seed) {
+        const Scan scan = makeScan(world, Pose2D{}, 0.03, seed);
+        const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+        detections += static_cast<int>(
+            detectLidarMarbles(segments, scan.mount, Pose2D{}, config, noReturnAngles(scan))
+                .size());
+      }
+    }
+  EXPECT_LE(detections, 1) << "of 400 sweeps";
+}
+
 // A marble stops every beam that crosses it: a beam with no return through the middle of
 // the arc's circle (a wall end seen against open space fitted by a circle) rejects it; an
 // open beam beside the circle, or grazing its edge, does not.

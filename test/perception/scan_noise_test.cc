@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "perception/pipeline.h"
 #include "test/perception/synthetic.h"
 
@@ -26,7 +28,7 @@ std::vector<Segment> segmentsOf(const Scan& scan) {
 
 TEST(ScanNoise, EstimatesSigmaOfAWalledRoom) {
   for (double sigma : {0.005, 0.01, 0.02, 0.03}) {
-    // Pooled over a few sweeps: one sweep's estimate scatters by about ±15 %.
+    // Pooled over a few sweeps: one sweep's estimate scatters by about ±10 %.
     std::vector<Segment> all;
     for (unsigned seed = 1; seed <= 5; ++seed) {
       const auto s = segmentsOf(testing::makeScan(room(), Pose2D{0.3, 0.4, 0.2}, sigma, seed));
@@ -41,6 +43,30 @@ TEST(ScanNoise, EstimatesSigmaOfAWalledRoom) {
 TEST(ScanNoise, OneSweepIsCloseEnough) {
   const auto s = segmentsOf(testing::makeScan(room(), Pose2D{0.3, 0.4, 0.2}, 0.03, 9));
   EXPECT_NEAR(estimateRangeNoise(s).sigma, 0.03, 0.3 * 0.03);
+}
+
+// The spread from sweep to sweep is what loosens or tightens every fit test of a sweep, and
+// its upper tail is what lets a far block's corner pass for a marble. In a cluttered room
+// (six marbles, two 1 m blocks, 200 sweeps at σ = 0.03, about 160 triples each) the trimmed
+// mean of squares gives a 95th percentile of 1.16 σ and a median of 1.008 σ; the median of
+// |residual| gave 1.23 σ and 1.022 σ (its outliers are the clutter, not the noise).
+TEST(ScanNoise, ClutterBarelyWidensTheUpperTail) {
+  SyntheticWorld w = room();
+  w.discs = {{Vec2(2.0, 0.5)}, {Vec2(1.5, -1.2)},  {Vec2(-1.5, 1.8)},
+             {Vec2(3.5, 2.0)}, {Vec2(-2.0, -1.0)}, {Vec2(4.0, -1.0)}};
+  for (const Vec2& b : {Vec2(2.5, 1.5), Vec2(-1.0, -1.3)}) {
+    const Vec2 c = b + Vec2(1, 0), d = b + Vec2(1, 1), e = b + Vec2(0, 1);
+    w.walls.insert(w.walls.end(), {{b, c}, {c, d}, {d, e}, {e, b}});
+  }
+  std::vector<double> ratio;
+  for (unsigned seed = 1; seed <= 200; ++seed) {
+    const Pose2D pose{0.3, 0.4, 0.2 + 0.03 * seed};
+    const auto s = segmentsOf(testing::makeScan(w, pose, 0.03, seed));
+    ratio.push_back(estimateRangeNoise(s).sigma / 0.03);
+  }
+  std::sort(ratio.begin(), ratio.end());
+  EXPECT_LE(ratio[190], 1.2) << "95th percentile of the estimate / σ";
+  EXPECT_NEAR(ratio[100], 1.0, 0.015) << "median of the estimate / σ";
 }
 
 TEST(ScanNoise, NoiseFreeWallsGiveAlmostZero) {
