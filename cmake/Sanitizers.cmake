@@ -13,6 +13,11 @@ option(MARBLEBOT_FUZZ "build the libFuzzer targets of test/fuzz (clang)" OFF)
 # time bound (ctest TIMEOUT, test/netns-run --timeout) is multiplied by this in such a tree.
 # tools/sanitize sets it; the factor is measured in docs/benchmarks.md.
 set(MARBLEBOT_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's time bound (sanitizer trees)")
+# The realtime stack tests pace the simulator at this many times the wall clock (issue 13:
+# 4). Timeouts cannot help a realtime run: nodes slowed 2-5x by ASan fall behind the clock at
+# 4x and skip ticks (a quarter of perception's at smallworld, which then missed a marble), so
+# tools/sanitize runs those tests at a slower clock there. Their checks are the same.
+set(MARBLEBOT_REALTIME_RTF 4 CACHE STRING "simulator pace of the realtime stack tests")
 
 if(MARBLEBOT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MARBLEBOT_FUZZ needs clang (libFuzzer): configure with "

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # fault_kill.sh ROOT CHECK OUT WORLD NODE KILL_AT CHANNEL MAX_STOP
-# The whole stack through tools/launch in realtime at 4x with --respawn 2; once the run
+# The whole stack through tools/launch in realtime at 4x (MARBLEBOT_TEST_RTF) with --respawn 2; once the run
 # reaches KILL_AT s of simulation time with the robot driving at >= 0.3 m/s (a POSE_TRUTH
 # says so), NODE gets SIGKILL. Then:
 #  - launch restarts it (its log says so) and the mission still collects every marble;
@@ -17,7 +17,7 @@ root="$1"; check="$2"; out="$3"; world="$4"; node="$5"; kill_at="$6"; channel="$
 max_stop="$8"
 rm -rf "$out"; mkdir -p "$out"
 fail() { echo "FAIL: $*"; exit 1; }
-"$root/tools/launch" --world "$world" --seed 1 --mode realtime --sim-args "--rtf 4" \
+"$root/tools/launch" --world "$world" --seed 1 --mode realtime --sim-args "--rtf ${MARBLEBOT_TEST_RTF:-4}" \
   --respawn 2 --respawn-delay 1 --logs "$out" --max-sim-time 400 > "$out/launch.txt" 2>&1 &
 launch=$!
 trap 'kill -TERM $launch 2> /dev/null; wait $launch 2> /dev/null' EXIT

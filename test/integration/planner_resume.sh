@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# planner_resume.sh ROOT CHECK OUT WORLD KILL_AT: the stack in realtime at 4x with
+# planner_resume.sh ROOT CHECK OUT WORLD KILL_AT: the stack in realtime at 4x (MARBLEBOT_TEST_RTF) with
 # --respawn 2; at t = KILL_AT s the planner gets SIGKILL. launch restarts it with --resume:
 # it must take the mission over (perception's MAP, the sim's SIM_STATUS), count at least
 # one room the first planner searched as seen already, search fewer rooms itself than the
@@ -9,7 +9,7 @@ set -uo pipefail
 root="$1"; check="$2"; out="$3"; world="$4"; kill_at="$5"
 rm -rf "$out"; mkdir -p "$out"
 fail() { echo "FAIL: $*"; exit 1; }
-"$root/tools/launch" --world "$world" --seed 1 --mode realtime --sim-args "--rtf 4" \
+"$root/tools/launch" --world "$world" --seed 1 --mode realtime --sim-args "--rtf ${MARBLEBOT_TEST_RTF:-4}" \
   --respawn 2 --without logger --logs "$out" --max-sim-time 600 > "$out/launch.txt" 2>&1 &
 launch=$!
 trap 'kill -TERM $launch 2> /dev/null; wait $launch 2> /dev/null' EXIT

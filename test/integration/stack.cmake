@@ -16,14 +16,16 @@ if(TARGET log_check)
   set(WORLDS ${CMAKE_SOURCE_DIR}/worlds)
   set(CHECK $<TARGET_FILE:log_check>)
   set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Realtime end to end: the sim paces at 4x the wall clock, no lockstep to hide latency.
+  # Realtime end to end: the sim paces at 4x the wall clock (MARBLEBOT_REALTIME_RTF: slower
+  # in sanitizer trees), no lockstep to hide latency.
+  set(RTF ${MARBLEBOT_REALTIME_RTF})
   marblebot_integration_test(integration.mission_realtime_smallworld TIMEOUT 120 COMMAND
     ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/realtime_smallworld
-    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 300
+    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf ${RTF}" --max-sim-time 300
     --without logger)
   marblebot_integration_test(integration.mission_realtime_fiveroom TIMEOUT 240 COMMAND
     ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/realtime_fiveroom
-    ${WORLDS}/fiveroom.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 600
+    ${WORLDS}/fiveroom.yaml 1 --mode realtime --sim-args "--rtf ${RTF}" --max-sim-time 600
     --without logger)
   # Faults: a node killed mid-run (the robot stops, launch restarts it, the mission goes
   # on), the sim killed (every node notices and waits without a busy loop), the planner
@@ -43,7 +45,7 @@ if(TARGET log_check)
     ${WORLDS}/fiveroom.yaml 50)
   marblebot_integration_test(integration.fault_loss_realtime TIMEOUT 150 COMMAND
     ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/loss
-    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf 4" --max-sim-time 300
+    ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf ${RTF}" --max-sim-time 300
     --without logger)
   # Nothing lost: what each node published against what lcm-logger recorded.
   marblebot_integration_test(integration.stack_nothing_lost TIMEOUT 150 COMMAND
@@ -67,10 +69,11 @@ if(TARGET log_check)
   foreach(t mission_realtime_smallworld mission_realtime_fiveroom fault_kill_control
           fault_kill_perception fault_sim_lost fault_planner_resume stack_nothing_lost
           stack_netns_split)
-    set_tests_properties(integration.${t} PROPERTIES ENVIRONMENT BUILD_DIR=${CMAKE_BINARY_DIR})
+    set_tests_properties(integration.${t} PROPERTIES ENVIRONMENT
+                         "BUILD_DIR=${CMAKE_BINARY_DIR};MARBLEBOT_TEST_RTF=${RTF}")
   endforeach()
   set_tests_properties(integration.fault_loss_realtime PROPERTIES ENVIRONMENT
-                       "BUILD_DIR=${CMAKE_BINARY_DIR};MARBLEBOT_TEST_LOSS=0.05:13")
+                       "BUILD_DIR=${CMAKE_BINARY_DIR};MARBLEBOT_TEST_LOSS=0.05:13;MARBLEBOT_TEST_RTF=${RTF}")
 endif()
 
 # Replaying a log into perception twice gives the same output, message for message.
