@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "common/input_error.h"
 #include "graphs.h"
@@ -128,4 +130,21 @@ TEST(SolveCommand, PrintsOneJsonObject) {
   EXPECT_EQ(j["moves"], nlohmann::json::parse("[5, 3, 4, 3, 2, 1]"));
   EXPECT_LT(j["gap"].get<double>(), 0.01);
   EXPECT_EQ(j["policy"], "q_learning");
+}
+
+// The text output: the episodes line is Q-learning's alone; DP's output has none.
+TEST(SolveCommand, TheTextOutputCountsEpisodesOnlyForQLearning) {
+  auto run = [](const std::string& method) {
+    const std::string out = ::testing::TempDir() + "/solve_" + method + ".txt";
+    const std::string cmd = std::string(MARBLEBOT_BIN_DIR) + "/marblebot-learner solve --graph " +
+                            ml::testing::example("fiveroom_seed.json") + " --method " + method +
+                            " --episodes 2000 > " + out;
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(out);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string q = run("q"), dp = run("dp");
+  EXPECT_NE(q.find("\nepisodes 2000, updates "), std::string::npos) << q;
+  EXPECT_EQ(dp.find("episodes"), std::string::npos) << dp;
+  EXPECT_NE(dp.find("\norder  3 5 4 2 1"), std::string::npos) << dp;
 }

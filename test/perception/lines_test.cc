@@ -124,6 +124,34 @@ INSTANTIATE_TEST_SUITE_P(
                                         const LineConfig& c) { return splitAndMerge(s, c); }}),
     [](const auto& param_info) { return param_info.param.name; });
 
+// Split-and-merge's merge step on a noise-free polyline: a wall bent by 1.8° between two
+// 3 m pieces is split at the bend (its vertex is 4.7 cm off the chord, the tolerance 3.5 cm)
+// and merged back (one line fits both within the tolerance, and their directions differ by
+// less than merge_alpha, 2°); the 90° corners before and after it stay. Each merge compares
+// the fits of the two pieces themselves, not of what follows them (a 5 m wall here).
+TEST(SplitAndMerge, ASlightBendIsMergedAndTheCornersAroundItStay) {
+  const double bend = 1.8 * std::numbers::pi / 180.0;
+  const Vec2 p0(0, -1), p1(0, 0), p2(3, 0);
+  const Vec2 p3 = p2 + 3.0 * Vec2(std::cos(bend), std::sin(bend));
+  const Vec2 p4 = p3 + 5.0 * Vec2(-std::sin(bend), std::cos(bend));
+  std::vector<Vec2> points;
+  const std::vector<Vec2> corners{p0, p1, p2, p3, p4};
+  for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
+    const Vec2 d = corners[k + 1] - corners[k];
+    const int n = static_cast<int>(std::ceil(d.norm() / 0.02));
+    for (int i = 0; i < n; ++i) points.push_back(corners[k] + d * (double(i) / n));
+  }
+  points.push_back(p4);
+  LineConfig config;
+  config.noise_sigma = 0.005;
+  const auto lines = splitAndMerge(points, config);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_NEAR(lines[1].length(), 6.0, 0.1);  // the bent wall, 3 m + 3 m, as one line
+  // Without the merge, the bend is a split: four lines.
+  config.merge_alpha = 0.0;
+  EXPECT_EQ(splitAndMerge(points, config).size(), 4u);
+}
+
 TEST(IncrementalLines, TheSeedsRuleOnNoiseFreeData) {
   // θmax = 0.0025 with no noise allowance, as in the seed: exact walls still come out whole.
   LineConfig seed_rule;

@@ -75,6 +75,16 @@ TEST(RoomPaths, TheRobotsRadiusClosesNarrowGaps) {
       std::isfinite(pathLengthsFrom(passableCells(clearance, 0.2), 0.1, {0, 0}, {east})[0]));
 }
 
+// A target off the grid is unreachable (infinite) and touches no memory: the target marks
+// are only read for cells on the grid. The others are still measured.
+TEST(RoomPaths, ATargetOffTheGridIsUnreachable) {
+  const cv::Mat floor = openFloor(5, 5);
+  const auto lengths = pathLengthsFrom(floor, 1.0, {1, 1}, {{-1000000, 2}, {3, 1}, {2, 9000000}});
+  EXPECT_EQ(lengths[0], std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(lengths[1], 2.0, 1e-12);
+  EXPECT_EQ(lengths[2], std::numeric_limits<double>::infinity());
+}
+
 // The documented contract is clearance >= radius: a cell exactly one robot radius from the
 // nearest wall is passable (the robot touches nothing), one a hair closer is not.
 TEST(RoomPaths, ACellExactlyOneRadiusFromAWallIsPassable) {
