@@ -1,4 +1,6 @@
 // The simulated robot against the physics it should obey, in-process (no LCM).
+#include "sim/physics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -164,6 +166,35 @@ TEST_F(PhysicsTest, DrivingIntoAWallIsOneCollision) {
   EXPECT_EQ(sim.wallCollisions(), 1);
   EXPECT_LT(sim.truePose().x, 2.9 - 0.2);
   EXPECT_LT(sim.physics().tilt(), 0.3);
+}
+
+// A wall contact is a new collision only when the robot was clear of every wall for more
+// than collision_release. Bumping the wall (50 steps forward at 8 rad/s, 50 back at 3) parts
+// the robot from it for 88-97 steps; with the release at 90 steps, a contact again after
+// exactly 90 is the same collision and one after 91 a new one.
+TEST_F(PhysicsTest, ACollisionIsNewOnlyAfterMoreThanTheReleaseTimeApart) {
+  SimConfig config = quietConfig();
+  constexpr int kRelease = 90;  // steps
+  config.physics.collision_release = kRelease * config.physics.step;
+  Physics physics(openWorld(60), {}, config);
+  int gap = 1 << 30, at_release = 0, new_ones = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double w = (i / 50) % 2 ? -3.0 : 8.0;
+    physics.setWheelSpeeds(w, w);
+    const StepContacts c = physics.step();
+    if (c.wall_contact) {
+      if (gap > 0) {  // a contact starts
+        EXPECT_EQ(c.new_collision, gap > kRelease) << "step " << i << ", apart " << gap;
+        at_release += gap == kRelease;
+        new_ones += c.new_collision;
+      }
+      gap = 0;
+    } else if (gap < (1 << 30)) {
+      ++gap;
+    }
+  }
+  EXPECT_GE(at_release, 1) << "no contact started exactly the release time apart";
+  EXPECT_GE(new_ones, 5);
 }
 
 TEST_F(PhysicsTest, SameSeedSameCommandsSameBits) {
