@@ -158,6 +158,27 @@ TEST_F(MarbleSpawnTest, TheArenaFilledToItsCapacity) {
   }
 }
 
+// Filled to one room's capacity, the random draw jams and the packing takes over: it too
+// places marbles only in rooms with a positive weight (here fiveroom's room 1; the others
+// weigh 0).
+TEST_F(MarbleSpawnTest, ThePackingKeepsToTheWeightedRooms) {
+  World world = loadWorld(projectWorld("fiveroom"));
+  for (auto& [label, weight] : world.marbles.spawn_weights) weight = label == 1 ? 1.0 : 0.0;
+  int in_room_one = 0;
+  for (const Vec2& p : packMarbles(world.grid, marbleFit(world)))
+    in_room_one += world.roomAt(p) == 1;
+  ASSERT_GE(in_room_one, 3);
+  SpawnRules rules;
+  rules.radius = world.marbles.radius;
+  rules.count = in_room_one;
+  world.marbles.count = rules.count;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    const auto marbles = spawnMarbles(world, rules, seed);
+    ASSERT_EQ(static_cast<int>(marbles.size()), rules.count);
+    for (const auto& m : marbles) EXPECT_EQ(world.roomAt(m.position), 1) << "seed " << seed;
+  }
+}
+
 TEST(DistanceToObstacleTest, ExactToTheCellEdge) {
   std::vector<Cell> cells(5 * 5, Cell::kFree);
   cells[2 * 5 + 4] = Cell::kOccupied;  // col 4, row 2: x in [4, 5], y in [2, 3]
