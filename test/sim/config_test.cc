@@ -63,5 +63,18 @@ TEST_F(SimConfigTest, BadInputNamesFileAndField) {
   EXPECT_THROW(loadSimConfig(path("missing.yaml")), InputError);
 }
 
+// The stated bounds are inclusive where the message says so: each value on its bound loads,
+// one step past it is refused with the bound.
+TEST_F(SimConfigTest, ValuesOnTheirStatedBoundsLoad) {
+  EXPECT_EQ(errorOf("physics: { iterations: 1 }"), "no error");
+  EXPECT_NE(errorOf("physics: { iterations: 0 }").find("physics.iterations: must be >= 1"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("physics: { step: 0.02 }"), "no error");
+  EXPECT_NE(errorOf("physics: { step: 0.025 }").find("physics.step: must be in (0, 0.02] s"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("lidar: { beams: 2 }"), "no error");
+  EXPECT_NE(errorOf("lidar: { beams: 1 }").find("lidar.beams: must be >= 2"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace marblebot::sim
