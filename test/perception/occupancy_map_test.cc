@@ -89,6 +89,21 @@ TEST(OccupancyMap, BeamsLeavingTheMapTouchOnlyCellsInside) {
     for (int c = 0; c < 20; ++c) EXPECT_FALSE(map.known(c, r)) << c << " " << r;
 }
 
+// A wall beyond the map's west edge: the beams that hit it are cut at the edge, and the
+// cell where they leave the map is crossed, not hit (column 0 is inside the map, so this is
+// the edge where marking the cut end would show).
+TEST(OccupancyMap, AHitBeyondTheEdgeMarksNoCellOccupied) {
+  OccupancyMap map(smallGrid());
+  const SyntheticWorld beyond{{{{-6, -8}, {-6, 8}}}, {}};
+  const Pose2D robot{-4.5, 0.05, M_PI};  // 0.5 m from the west edge, looking west
+  for (unsigned k = 0; k < 5; ++k) map.integrate(makeScan(beyond, robot, 0.0, k), robot);
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(-4.95, 0.05), &col, &row));
+  EXPECT_EQ(map.classify(col, row), 0);  // crossed: free
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c) ASSERT_NE(map.classify(c, r), 1) << c << " " << r;
+}
+
 // A garbage pose far away (found by fuzz_perception_messages: x = 2.7e155 m) touches no
 // cell, and its beams' coordinates are never converted to int unclipped (undefined; UBSan
 // in build-asan), nor walked cell by cell.
