@@ -104,6 +104,19 @@ TEST(OccupancyMap, AHitBeyondTheEdgeMarksNoCellOccupied) {
     for (int c = 0; c < map.width(); ++c) ASSERT_NE(map.classify(c, r), 1) << c << " " << r;
 }
 
+// The map's cells are [0, width) × [0, height): a point just past the east or north edge
+// has no cell, one just inside has the last.
+TEST(OccupancyMap, CellsEndAtTheFarEdges) {
+  const OccupancyMap map(smallGrid());  // x and y in [-5, 5)
+  int col = -1, row = -1;
+  ASSERT_TRUE(map.cellOf(Vec2(4.98, 4.98), &col, &row));
+  EXPECT_EQ(col, 99);
+  EXPECT_EQ(row, 99);
+  EXPECT_FALSE(map.cellOf(Vec2(5.02, 0.0), &col, &row));
+  EXPECT_FALSE(map.cellOf(Vec2(0.0, 5.02), &col, &row));
+  EXPECT_FALSE(map.cellOf(Vec2(-5.02, 0.0), &col, &row));
+}
+
 // A garbage pose far away (found by fuzz_perception_messages: x = 2.7e155 m) touches no
 // cell, and its beams' coordinates are never converted to int unclipped (undefined; UBSan
 // in build-asan), nor walked cell by cell.
