@@ -223,6 +223,19 @@ bool seenThrough(const std::vector<Segment>& segments, std::size_t segment, std:
   return false;
 }
 
+// Whether a wall face's line, fitted to `points`, is straight within the noise and passes
+// within `cut` of the circle's centre (or has the centre on its far side from the sensor):
+// then the circle contains part of the wall, and no marble can be there. Returns that line.
+std::optional<Line> cuttingFace(std::span<const Vec2> points, const Circle& circle,
+                                const Vec2& sensor, double cut, double sigma) {
+  const Line line = fitLine(points);
+  if (line.rms > 0.005 + 1.5 * sigma) return std::nullopt;  // not straight: no wall
+  // Signed distance of the centre from the line, positive on the sensor's side.
+  const double sensor_side = line.distance(sensor) >= 0.0 ? 1.0 : -1.0;
+  if (sensor_side * line.distance(circle.centre) >= cut) return std::nullopt;
+  return line;
+}
+
 // The far view of a face running into the window: only one or two points lie beyond the
 // window's end, too few for a line of their own, so the window's `short_face_points` end
 // points join them. If all of them lie on one line within the noise and that line cuts the
@@ -239,11 +252,7 @@ bool shortFaceCuts(std::span<const ScanPoint> segment, std::size_t begin, std::s
        k >= long(begin) && k < long(end) && face.size() < beyond.size() + config.short_face_points;
        k -= step)
     face.push_back(segment[std::size_t(k)].robot);
-  if (face.size() < 3) return false;
-  const Line line = fitLine(face);
-  if (line.rms > 0.005 + 1.5 * config.noise_sigma) return false;  // not straight: no face
-  const double sensor_side = line.distance(sensor) >= 0.0 ? 1.0 : -1.0;
-  return sensor_side * line.distance(circle.centre) < cut;
+  return face.size() >= 3 && cuttingFace(face, circle, sensor, cut, config.noise_sigma);
 }
 
 // A wall face that runs on into the window: beyond one end of the window, in the same
@@ -282,11 +291,9 @@ bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::si
         return true;
       continue;
     }
-    const Line line = fitLine(beyond);
-    if (line.rms > 0.005 + 1.5 * sigma) continue;  // not straight: no wall
-    // Signed distance of the centre from the line, positive on the sensor's side.
-    const double sensor_side = line.distance(sensor) >= 0.0 ? 1.0 : -1.0;
-    if (sensor_side * line.distance(circle.centre) >= cut) continue;
+    const auto face = cuttingFace(beyond, circle, sensor, cut, sigma);
+    if (!face) continue;
+    const Line& line = *face;
     // The window's points at this end that lie on the line, counted inwards.
     int on = 0;
     for (long k = side == 0 ? long(begin) : long(end) - 1; k >= long(begin) && k < long(end);

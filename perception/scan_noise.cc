@@ -34,15 +34,17 @@ NoiseEstimate estimateRangeNoise(const std::vector<Segment>& segments) {
   if (residuals.empty()) return estimate;
   // A trimmed mean of squares: the 80 % smallest |residual| (corners, wall ends and marble
   // arcs are in the rest), scaled by E[X² | |X| < z] = 1 − 2 z φ(z) / 0.8 = 0.43772 of a
-  // normal cut at its 80 % point z = 1.28155. Its spread from sweep to sweep is about 0.6
-  // of the median's, whose wide tails let a few sweeps loosen every fit test.
-  auto cut = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() * 4 / 5);
+  // normal cut at its 80 % point z = 1.28155. Its upper tail from sweep to sweep is
+  // narrower than the median's (95th percentile at σ = 0.03: 1.16 σ against 1.23 σ in a
+  // cluttered room, ScanNoise.ClutterBarelyWidensTheUpperTail), whose overestimates
+  // loosened every fit test of their sweeps. At least one residual is kept.
+  const std::size_t keep = std::max<std::size_t>(1, residuals.size() * 4 / 5);
+  auto cut = residuals.begin() + static_cast<std::ptrdiff_t>(keep);
   std::nth_element(residuals.begin(), cut, residuals.end());
   double sum = 0.0;
   for (auto r = residuals.begin(); r != cut; ++r) sum += *r * *r;
-  const double kept = static_cast<double>(std::max<std::ptrdiff_t>(1, cut - residuals.begin()));
   // s² = 1.5 σ² for the residual above.
-  estimate.sigma = std::sqrt(sum / kept / (0.43772 * 1.5));
+  estimate.sigma = std::sqrt(sum / static_cast<double>(keep) / (0.43772 * 1.5));
   return estimate;
 }
 
