@@ -10,6 +10,7 @@
 #include <cstring>
 #include <marblebot/heartbeat_t.hpp>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common/lcm_datagram_filter.h"
 #include "common/log.h"
@@ -80,7 +81,7 @@ TestLoss parseTestLoss(const char* value) {
   const std::string text(value);
   const auto bad = [&] {
     return std::invalid_argument("MARBLEBOT_TEST_LOSS: '" + text +
-                                 "' is not RATE[:SEED] with RATE in [0, 1]");
+                                 "' is not RATE[:SEED[:CHANNEL,...]] with RATE in [0, 1]");
   };
   std::size_t used = 0;
   try {
@@ -89,7 +90,16 @@ TestLoss parseTestLoss(const char* value) {
       if (text[used] != ':' || used + 1 == text.size()) throw bad();
       std::size_t seed_used = 0;
       loss.seed = std::stoull(text.substr(used + 1), &seed_used);
-      if (used + 1 + seed_used != text.size()) throw bad();
+      std::size_t at = used + 1 + seed_used;
+      if (at != text.size()) {
+        if (text[at] != ':' || at + 1 == text.size()) throw bad();
+        std::stringstream list(text.substr(at + 1));
+        for (std::string channel; std::getline(list, channel, ',');) {
+          if (channel.empty() || channel.find_first_of(" :") != std::string::npos) throw bad();
+          loss.channels.insert(channel);
+        }
+        if (text.back() == ',') throw bad();
+      }
     }
   } catch (const std::logic_error&) {
     throw bad();
@@ -117,13 +127,17 @@ LcmNode::LcmNode(std::string name, const std::string& url)
   installStopHandlers();
   next_heartbeat_ = std::chrono::steady_clock::now();
   if (loss_.rate > 0.0) {
-    logWarn("MARBLEBOT_TEST_LOSS: dropping ", loss_.rate * 100.0,
-            " % of received messages (fault-injection test)");
+    std::string on;
+    for (const std::string& c : loss_.channels) on += (on.empty() ? " on " : ", ") + c;
+    logWarn("MARBLEBOT_TEST_LOSS: dropping ", loss_.rate * 100.0, " % of received messages", on,
+            " (fault-injection test)");
   }
 }
 
-bool LcmNode::loseForTest() {
-  if (loss_.rate <= 0.0 || uniform01(loss_rng_) >= loss_.rate) return false;
+bool LcmNode::loseForTest(const std::string& channel) {
+  if (loss_.rate <= 0.0) return false;
+  if (!loss_.channels.empty() && loss_.channels.count(channel) == 0) return false;
+  if (uniform01(loss_rng_) >= loss_.rate) return false;
   ++counters_.test_lost;
   return true;
 }
@@ -172,7 +186,7 @@ LcmNode::~LcmNode() = default;
 // would leave its dispatch state half done. Every handler's exception stops here.
 void LcmNode::trampoline(const lcm::ReceiveBuffer* buffer, const std::string& channel,
                          Subscription* subscription) {
-  if (subscription->node->loseForTest()) return;
+  if (subscription->node->loseForTest(channel)) return;
   try {
     subscription->node->timeWork([&] { subscription->handler(buffer); });
   } catch (const std::exception& e) {

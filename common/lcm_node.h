@@ -68,13 +68,15 @@ struct NodeCounters {
   std::int64_t test_lost = 0;  // dropped on purpose by MARBLEBOT_TEST_LOSS (tests only)
 };
 
-// MARBLEBOT_TEST_LOSS="RATE[:SEED]": a fault-injection test's packet loss where the kernel
-// has no netem. Every received message is dropped with probability RATE (0..1) before it
-// is decoded, by a seeded draw, so a lossy run is repeatable. Unset or empty: no loss.
-// Throws std::invalid_argument naming the variable on a malformed value.
+// MARBLEBOT_TEST_LOSS="RATE[:SEED[:CHANNEL,...]]": a fault-injection test's packet loss
+// where the kernel has no netem. Every received message (on the channels listed, or on
+// all) is dropped with probability RATE (0..1) before it is decoded, by a seeded draw, so
+// a lossy run is repeatable. Unset or empty: no loss. Throws std::invalid_argument naming
+// the variable on a malformed value.
 struct TestLoss {
   double rate = 0.0;
   std::uint64_t seed = 1;
+  std::set<std::string> channels;  // empty: every channel
 };
 TestLoss parseTestLoss(const char* value);
 
@@ -211,7 +213,7 @@ class LcmNode {
   void heartbeatIfDue();
   bool spinLogOnce();
   void checkSim();
-  bool loseForTest();
+  bool loseForTest(const std::string& channel);
   void findReceiveSocket(const std::set<int>& before);
   void updateChannelFilter(const std::string& channel);
 

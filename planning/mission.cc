@@ -80,8 +80,8 @@ void Mission::onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& m
 }
 
 void Mission::onCollected(const Vec2& position, int remaining) {
-  remaining_ = remaining;
-  ++status_.marbles_collected;
+  status_.marbles_collected += remaining_ < 0 ? 1 : std::max(0, remaining_ - remaining);
+  if (remaining_ < 0 || remaining < remaining_) remaining_ = remaining;
   int best = -1;
   double best_d = config_.marble_match;
   for (const auto& [id, m] : marbles_) {
@@ -94,6 +94,18 @@ void Mission::onCollected(const Vec2& position, int remaining) {
       std::to_string(remaining) + " remaining");
   // At once: the simulator ends the run with the last marble, there may be no next tick.
   if (remaining == 0 && !ended()) end(Phase::kDone, "all_collected");
+}
+
+void Mission::onSimCount(int collected, int remaining) {
+  if (collected < 0 || remaining < 0) return;
+  if (collected > status_.marbles_collected) {
+    log("the simulator counts " + std::to_string(collected) + " marbles collected, " +
+        std::to_string(collected - status_.marbles_collected) +
+        " of them not heard on MARBLE_EVENT; " + std::to_string(remaining) + " remaining");
+    status_.marbles_collected = collected;
+  }
+  if (remaining_ < 0 || remaining < remaining_) remaining_ = remaining;
+  if (remaining_ == 0 && !ended()) end(Phase::kDone, "all_collected");
 }
 
 std::string Mission::implausible(const Vec2& marble) const {

@@ -121,7 +121,13 @@ class Mission {
   // MARBLES of this tick (the whole fused list).
   void onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& marbles);
   // MARBLE_EVENT: a marble was collected at `position`; `remaining` left in the world.
+  // An event whose collection the count below already has is not counted again; one
+  // that follows lost events counts them too (each event says how many are left).
   void onCollected(const Vec2& position, int remaining);
+  // SIM_STATUS: the simulator's own count. MARBLE_EVENT goes out once, over UDP; when it
+  // is lost the count catches up, and a run whose last event was lost still ends done
+  // (the simulator publishes a last SIM_STATUS as it stops).
+  void onSimCount(int collected, int remaining);
 
   MissionStep step(std::int64_t utime, const Pose2D& pose);
   // The sensors' cast of step(utime, pose), done ahead: the node calls it as soon as the
@@ -213,7 +219,7 @@ class Mission {
   std::optional<Target> target_;
   std::map<int, Marble> marbles_;
   std::vector<Vec2> given_up_marbles_;  // positions: a re-detected marble there stays given up
-  int remaining_ = -1;                  // from MARBLE_EVENT; -1 before the first
+  int remaining_ = -1;                  // from MARBLE_EVENT or SIM_STATUS; -1 before the first
   std::int64_t now_utime_ = 0;          // of the current step
   std::optional<std::vector<Vec2>> new_path_;
   bool unreachable_this_tick_ = false;

@@ -80,12 +80,12 @@ class PlannerNode {
     node_.subscribe<mb::heartbeat_t>("HEARTBEAT", [this](const mb::heartbeat_t& m) {
       if (m.node == "marblebot-sim" && m.state == "stopping") sim_stopping_ = true;
     });
+    node_.subscribe<mb::sim_status_t>("SIM_STATUS",
+                                      [this](const mb::sim_status_t& m) { onSimStatus(m); });
     node_.watchSim();
     if (options_.resume) {
       node_.subscribe<mb::occupancy_grid_t>("MAP",
                                             [this](const mb::occupancy_grid_t& m) { onMap(m); });
-      node_.subscribe<mb::sim_status_t>("SIM_STATUS",
-                                        [this](const mb::sim_status_t& m) { sim_status_ = m; });
     }
     mb::logInfo(world_.name, ": ", rooms.rooms().size(), " rooms (",
                 rooms.source() == pl::RoomSource::kLabelImage ? "label image" : "segmentation",
@@ -206,6 +206,21 @@ class PlannerNode {
       mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
     }
     if (mission_.ended()) publishStatus(mission_.status(), m.utime, last_tick_);
+  }
+
+  // The simulator's count: --resume takes the mission over from it, and a collection whose
+  // MARBLE_EVENT was lost is caught up from it (the last one would leave the run undone).
+  void onSimStatus(const mb::sim_status_t& m) {
+    const auto count = pl::simCountFromMessage(m);
+    if (!count) return drop("SIM_STATUS", "marbles_remaining: not within 0..marbles_total");
+    sim_status_ = m;
+    if (resume_pending_) return;  // resumed() takes the count
+    const bool was_ended = mission_.ended();
+    mission_.onSimCount(count->collected, count->remaining);
+    for (const std::string& line : mission_.takeLog()) {
+      mb::logInfo("t = ", m.utime * 1e-6, " s: ", line);
+    }
+    if (mission_.ended() && !was_ended) publishStatus(mission_.status(), m.utime, last_tick_);
   }
 
   void onPlan(const mb::room_plan_t& m) {
@@ -370,9 +385,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "marblebot-planner: the mission. Searches every room (viewpoints that cover its free\n"
       "floor), collects every marble perception reports, finishes fast. Map and room labels\n"
-      "from the world file; marbles only from MARBLES and MARBLE_EVENT. Subscribes the pose\n"
-      "(POSE_TRUTH), MARBLES, MARBLE_EVENT, SCAN, ROOM_PLAN; publishes GOAL and MISSION\n"
-      "every tick, PATH on change. Exit 0 when the mission is done, 1 otherwise."};
+      "from the world file; marbles from MARBLES, MARBLE_EVENT and SIM_STATUS. Subscribes the "
+      "pose\n"
+      "(POSE_TRUTH), MARBLES, MARBLE_EVENT, SIM_STATUS, SCAN, ROOM_PLAN; publishes GOAL and\n"
+      "MISSION every tick, PATH on change. Exit 0 when the mission is done, 1 otherwise."};
   Options o;
   mb::addLcmUrlOption(app, o.url);
   app.add_option("--world", o.world, "world YAML or floor-plan PNG (its map and rooms only)")

@@ -210,7 +210,12 @@ TEST(TestLoss, ParsesRateAndSeedAndRefusesNonsense) {
   const TestLoss loss = parseTestLoss("0.05:13");
   EXPECT_DOUBLE_EQ(loss.rate, 0.05);
   EXPECT_EQ(loss.seed, 13u);
-  for (const char* bad : {"x", "1.5", "-0.1", "0.05:", "0.05:x", "0.05 "}) {
+  EXPECT_TRUE(loss.channels.empty()) << "every channel";
+  const TestLoss some = parseTestLoss("1:3:MARBLE_EVENT,SIM_STATUS");
+  EXPECT_EQ(some.seed, 3u);
+  EXPECT_EQ(some.channels, (std::set<std::string>{"MARBLE_EVENT", "SIM_STATUS"}));
+  for (const char* bad :
+       {"x", "1.5", "-0.1", "0.05:", "0.05:x", "0.05 ", "1:3:", "1:3:A,", "1:3:A,,B", "1:3:A B"}) {
     EXPECT_THROW(parseTestLoss(bad), std::invalid_argument) << bad;
   }
 }
@@ -236,6 +241,23 @@ TEST(TestLoss, DropsAboutTheRateOfReceivedMessagesRepeatably) {
   EXPECT_GT(a.size(), 260u);  // 300 expected
   EXPECT_LT(a.size(), 340u);
   EXPECT_EQ(a, received()) << "the same seed loses the same messages";
+}
+
+TEST(TestLoss, OnlyTheChannelsListedLoseMessages) {
+  setenv("MARBLEBOT_TEST_LOSS", "1:7:MARBLE_EVENT", 1);
+  LcmNode node("lossy-node", "memq://");
+  unsetenv("MARBLEBOT_TEST_LOSS");
+  int drives = 0, events = 0;
+  node.subscribe<drive_command_t>("DRIVE", [&](const drive_command_t&) { ++drives; });
+  node.subscribe<drive_command_t>("MARBLE_EVENT", [&](const drive_command_t&) { ++events; });
+  for (int i = 0; i < 20; ++i) {
+    node.publish("DRIVE", drive_command_t{});
+    node.publish("MARBLE_EVENT", drive_command_t{});
+    node.drain();
+  }
+  EXPECT_EQ(drives, 20);
+  EXPECT_EQ(events, 0);
+  EXPECT_EQ(node.counters().test_lost, 20);
 }
 
 }  // namespace marblebot

@@ -18,6 +18,7 @@
 #include <marblebot/pose2d_t.hpp>
 #include <marblebot/room_plan_t.hpp>
 #include <marblebot/sim_control_t.hpp>
+#include <marblebot/sim_status_t.hpp>
 #include <utility>
 #include <vector>
 
@@ -148,7 +149,7 @@ int main(int argc, char** argv) {
     p.add(1, scan(t, 20)).add(2, frame(t, 16, 12)).add(0, pose(t, -4.0, 1.5));
   p.add(3, event());
   p.write(dir / "perception_messages/seed-run");
-  // planner: POSE_TRUTH 0, MARBLES 1, MARBLE_EVENT 2, ROOM_PLAN 3, SCAN 4.
+  // planner: POSE_TRUTH 0, MARBLES 1, MARBLE_EVENT 2, ROOM_PLAN 3, SCAN 4, SIM_STATUS 5.
   mb::room_plan_t plan{};
   plan.policy = "q_learning";
   plan.rooms = {2, 1};
@@ -156,7 +157,11 @@ int main(int argc, char** argv) {
   Seed pl;
   pl.add(3, plan);
   for (int t = 0; t < 4; ++t) pl.add(1, marbles(t)).add(0, pose(t, -4.0 + 0.2 * t, 1.5));
-  pl.add(2, event()).add(0, pose(5, -3.0, 1.5)).add(4, scan(5, 20));
+  mb::sim_status_t status{};
+  status.mode = "lockstep";
+  status.marbles_total = 2;
+  status.marbles_remaining = 0;  // the last event lost: the count ends the mission
+  pl.add(2, event()).add(0, pose(5, -3.0, 1.5)).add(4, scan(5, 20)).add(5, status);
   pl.write(dir / "planner_messages/seed-run");
   // learner: HEARTBEAT 0, MISSION 1, MARBLE_EVENT 2.
   mb::heartbeat_t beat{};

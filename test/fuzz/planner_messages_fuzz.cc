@@ -1,13 +1,15 @@
 // libFuzzer: marblebot-planner's handlers (planning/planner_main.cc) on a sequence of
-// messages on POSE_TRUTH, MARBLES, MARBLE_EVENT, ROOM_PLAN and SCAN, over smallworld: the
-// node's decode (decodeMessage), its checks (poseFromMessage, mission_messages.h) and
-// the Mission on what passes (a ROOM_PLAN of any rooms, marbles anywhere, collections,
-// steps at any pose), as the node runs it outside lockstep.
+// messages on POSE_TRUTH, MARBLES, MARBLE_EVENT, ROOM_PLAN, SCAN and SIM_STATUS, over
+// smallworld: the node's decode (decodeMessage), its checks (poseFromMessage,
+// mission_messages.h) and the Mission on what passes (a ROOM_PLAN of any rooms, marbles
+// anywhere, collections, the simulator's counts, steps at any pose), as the node runs it
+// outside lockstep.
 #include <marblebot/laser_scan_t.hpp>
 #include <marblebot/marble_event_t.hpp>
 #include <marblebot/marble_list_t.hpp>
 #include <marblebot/pose2d_t.hpp>
 #include <marblebot/room_plan_t.hpp>
+#include <marblebot/sim_status_t.hpp>
 #include <memory>
 
 #include "common/lcm_node.h"
@@ -75,9 +77,17 @@ void handle(pl::Mission& mission, int channel, const std::vector<std::uint8_t>& 
       if (rooms) mission.setRoomPlan(*rooms, m.policy);
       return;
     }
-    default: {
+    case 4: {
       mb::laser_scan_t m;  // only checked by the node
       (void)mb::decodeMessage(bytes.data(), bytes.size(), m);
+      return;
+    }
+    default: {
+      mb::sim_status_t m;
+      if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
+      const auto count = pl::simCountFromMessage(m);
+      if (count) mission.onSimCount(count->collected, count->remaining);
+      (void)mission.takeLog();
     }
   }
 }
@@ -89,7 +99,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A copy of one mission made once: building one (viewpoints, coverage) is the slow part.
   static const pl::Mission fresh(s.rooms, *s.planner, pl::MissionConfig{});
   pl::Mission mission(fresh);
-  mb::fuzz::forEachMessage(data, size, 5, [&](int channel, const std::vector<std::uint8_t>& bytes) {
+  mb::fuzz::forEachMessage(data, size, 6, [&](int channel, const std::vector<std::uint8_t>& bytes) {
     handle(mission, channel, bytes);
   });
   return 0;

@@ -304,6 +304,43 @@ TEST_F(SmallWorld, EndsWhenTheSimulatorReportsNoneRemaining) {
   EXPECT_EQ(s.goal.kind, GoalKind::kNone);
 }
 
+// MARBLE_EVENT goes out once over UDP. When the last one is lost, the simulator's last
+// SIM_STATUS (0 remaining) ends the mission all the same, at once: the run ends with it.
+TEST_F(SmallWorld, TheSimulatorsCountEndsAMissionWhoseLastEventWasLost) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  mission.step(0, world.robot_start);
+  mission.onCollected(Vec2(-2.0, -3.0), 1);
+  mission.onSimCount(1, 1);  // the 1 Hz status: nothing new
+  EXPECT_FALSE(mission.ended());
+  EXPECT_TRUE(mission.takeLog().size() == 1u) << "only the collection is logged";
+  mission.onSimCount(2, 0);
+  EXPECT_TRUE(mission.ended());
+  EXPECT_EQ(mission.status().state, "done");
+  EXPECT_EQ(mission.status().end_reason, "all_collected");
+  EXPECT_EQ(mission.status().marbles_collected, 2);
+  EXPECT_TRUE(anyLine(mission.takeLog(), "1 of them not heard on MARBLE_EVENT"));
+}
+
+// Whatever order the count and the events come in, each collection counts once: an event
+// the count already has adds nothing, and one that follows lost events counts them too.
+TEST_F(SmallWorld, EachCollectionCountsOnceWhateverCarriesIt) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  mission.step(0, world.robot_start);
+  mission.onCollected(Vec2(-2.0, -3.0), 4);  // 5 in the world
+  EXPECT_EQ(mission.status().marbles_collected, 1);
+  mission.onSimCount(2, 3);  // the second's event not in yet
+  mission.onCollected(Vec2(2.0, 3.0), 3);
+  EXPECT_EQ(mission.status().marbles_collected, 2);
+  mission.onCollected(Vec2(2.0, -3.0), 1);  // the event with 2 remaining was lost
+  EXPECT_EQ(mission.status().marbles_collected, 4);
+  mission.onSimCount(4, 1);
+  EXPECT_EQ(mission.status().marbles_collected, 4);
+  EXPECT_FALSE(mission.ended());
+  mission.onCollected(Vec2(-2.0, 3.0), 0);
+  EXPECT_EQ(mission.status().marbles_collected, 5);
+  EXPECT_EQ(mission.status().state, "done");
+}
+
 TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
   Mission mission(rooms, *planner, MissionConfig{});
   // A false detection inside the outer wall (smallworld spans x -7..7).

@@ -210,7 +210,7 @@ const std::vector<std::string>& listenedChannels(const std::string& node) {
       {"marblebot-perception", {"POSE_TRUTH", "SCAN", "CAMERA", "MARBLE_EVENT"}},
       {"marblebot-control", {"SCAN", "POSE_TRUTH", "GOAL"}},
       {"marblebot-planner",
-       {"POSE_TRUTH", "MARBLES", "MARBLE_EVENT", "ROOM_PLAN", "SCAN", "HEARTBEAT"}},
+       {"POSE_TRUTH", "MARBLES", "MARBLE_EVENT", "ROOM_PLAN", "SCAN", "HEARTBEAT", "SIM_STATUS"}},
       {"marblebot-learner", {"HEARTBEAT", "MISSION", "MARBLE_EVENT"}},
   };
   static const std::vector<std::string> none;
