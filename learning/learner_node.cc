@@ -13,6 +13,7 @@
 #include <marblebot/marble_event_t.hpp>
 #include <marblebot/mission_status_t.hpp>
 #include <marblebot/room_plan_t.hpp>
+#include <marblebot/sim_status_t.hpp>
 #include <nlohmann/json.hpp>
 
 #include "common/lcm_node.h"
@@ -50,6 +51,7 @@ class LearnerNode {
                                       [this](const mission_status_t& m) { onMission(m); });
     node_.subscribe<marble_event_t>("MARBLE_EVENT",
                                     [this](const marble_event_t& m) { onEvent(m); });
+    node_.subscribe<sim_status_t>("SIM_STATUS", [this](const sim_status_t& m) { onSimStatus(m); });
     node_.watchSim();
     if (!options_.observe) tracker_.setPlan(plan_.policy, plan_.rollout.order);
   }
@@ -75,6 +77,7 @@ class LearnerNode {
         {"expected_reward", plan_.rollout.discounted_return},
         {"gap", plan_.gap()},
         {"recorded", recorded_},
+        {"not_recorded", not_recorded_},
         {"runs", store_.runs(world_.name).size()},
         {"collected", run.collected},
         {"total", run.total},
@@ -87,7 +90,7 @@ class LearnerNode {
     logInfo("stopping: ", node_.counters().messages_in, " messages in, ",
             node_.counters().decode_errors, " decode errors, ", node_.counters().dropped,
             " dropped");
-    return recorded_ || !mission_started_ ? 0 : 1;
+    return recorded_ || !not_recorded_.empty() || !mission_started_ ? 0 : 1;
   }
 
  private:
@@ -152,9 +155,30 @@ class LearnerNode {
     tracker_.offer(*event);
   }
 
-  // The run goes into the store once its mission has ended (a crash before loses it).
+  // The simulator's count of collected marbles: the check that no MARBLE_EVENT was lost.
+  void onSimStatus(const sim_status_t& m) {
+    if (m.marbles_remaining < 0 || m.marbles_remaining > m.marbles_total) {
+      node_.countDropped();
+      if (++drops_logged_ <= 5)
+        logWarn("dropped a message on SIM_STATUS: marbles_remaining not within 0..marbles_total");
+      return;
+    }
+    sim_collected_ = std::max(sim_collected_, m.marbles_total - m.marbles_remaining);
+  }
+
+  // The run goes into the store once its mission has ended (a crash before loses it). A run
+  // whose collections were not all heard (MARBLE_EVENT lost on the way) is left out: the
+  // rooms of the lost ones would count as empty, and the store would understate them.
   void record() {
-    if (recorded_) return;
+    if (recorded_ || !not_recorded_.empty()) return;
+    const int heard = tracker_.record().collected;
+    if (sim_collected_ > heard) {
+      not_recorded_ = std::to_string(sim_collected_ - heard) + " of " +
+                      std::to_string(sim_collected_) + " collections not heard on MARBLE_EVENT";
+      logWarn("the run is not recorded: ", not_recorded_,
+              " (the simulator's count); their rooms would count as empty");
+      return;
+    }
     recorded_ = true;
     store_.addRun(world_.name, tracker_.record());
     try {
@@ -179,6 +203,8 @@ class LearnerNode {
   bool mission_ended_ = false;
   bool sim_stopping_ = false;
   bool recorded_ = false;
+  std::string not_recorded_;  // why the run was left out of the store
+  int sim_collected_ = 0;     // from SIM_STATUS
   int drops_logged_ = 0;
 };
 

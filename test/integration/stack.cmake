@@ -48,11 +48,12 @@ if(TARGET log_check)
     ${WORLDS}/smallworld.yaml 1 --mode realtime --sim-args "--rtf ${RTF}" --max-sim-time 300
     --without logger)
   # Every MARBLE_EVENT lost, to every node (lockstep, so the same run each time): the
-  # planner learns the collections from the simulator's count (SIM_STATUS) and ends done.
-  # The realtime 5 % loss above lost the last event about once in twenty runs.
+  # planner learns the collections from the simulator's count (SIM_STATUS) and ends done,
+  # the learner leaves the run out of its store. The realtime 5 % loss above lost the last
+  # event about once in twenty runs.
   marblebot_integration_test(integration.fault_marble_events_lost TIMEOUT 150 COMMAND
-    ${HERE}/mission_run.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/events_lost
-    ${WORLDS}/smallworld.yaml 1 --max-sim-time 300 --without logger)
+    ${HERE}/events_lost.sh ${CMAKE_SOURCE_DIR} ${STACK_OUT}/events_lost
+    ${WORLDS}/smallworld.yaml)
   set_tests_properties(integration.fault_marble_events_lost PROPERTIES ENVIRONMENT
                        "BUILD_DIR=${CMAKE_BINARY_DIR};MARBLEBOT_TEST_LOSS=1:1:MARBLE_EVENT")
   # Nothing lost: what each node published against what lcm-logger recorded.

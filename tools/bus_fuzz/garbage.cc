@@ -211,7 +211,7 @@ const std::vector<std::string>& listenedChannels(const std::string& node) {
       {"marblebot-control", {"SCAN", "POSE_TRUTH", "GOAL"}},
       {"marblebot-planner",
        {"POSE_TRUTH", "MARBLES", "MARBLE_EVENT", "ROOM_PLAN", "SCAN", "HEARTBEAT", "SIM_STATUS"}},
-      {"marblebot-learner", {"HEARTBEAT", "MISSION", "MARBLE_EVENT"}},
+      {"marblebot-learner", {"HEARTBEAT", "MISSION", "MARBLE_EVENT", "SIM_STATUS"}},
   };
   static const std::vector<std::string> none;
   const auto it = table.find(node);
