@@ -18,6 +18,11 @@ set(MARBLEBOT_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's time bound (s
 # 4x and skip ticks (a quarter of perception's at smallworld, which then missed a marble), so
 # tools/sanitize runs those tests at a slower clock there. Their checks are the same.
 set(MARBLEBOT_REALTIME_RTF 4 CACHE STRING "simulator pace of the realtime stack tests")
+# The world of integration.bus_fuzz_stack_survives. Its mission must outlast the 3 s of
+# garbage: bigworld's lockstep mission takes about 18 s of wall time in build/, fiveroom's
+# about 35 s under ASan, where bigworld's took 256 s, a fifth of the whole ASan test run.
+# tools/sanitize sets fiveroom in build-asan; the checks are the same.
+set(MARBLEBOT_BUS_FUZZ_WORLD bigworld CACHE STRING "world of the bus fuzz stack test")
 
 if(MARBLEBOT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MARBLEBOT_FUZZ needs clang (libFuzzer): configure with "

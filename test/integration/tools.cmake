@@ -16,7 +16,7 @@ endif()
 if(TARGET marblebot-bus-fuzz AND TARGET marblebot-planner AND TARGET marblebot-learner)
   marblebot_integration_test(integration.bus_fuzz_stack_survives TIMEOUT 300 COMMAND
     ${CMAKE_CURRENT_SOURCE_DIR}/bus_fuzz.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:marblebot-bus-fuzz>
-    ${CMAKE_BINARY_DIR}/test-output/bus_fuzz ${CMAKE_SOURCE_DIR}/worlds/bigworld.yaml 1 3 1000
+    ${CMAKE_BINARY_DIR}/test-output/bus_fuzz ${CMAKE_SOURCE_DIR}/worlds/${MARBLEBOT_BUS_FUZZ_WORLD}.yaml 1 3 1000
     --max-sim-time 1500)
   set_tests_properties(integration.bus_fuzz_stack_survives PROPERTIES
                        ENVIRONMENT BUILD_DIR=${CMAKE_BINARY_DIR})

@@ -116,6 +116,31 @@ TEST(PerceptionScoring, TwoLinesOnOneWallFindItOnce) {
   EXPECT_EQ(c.false_lines, 0);
 }
 
+// The bound's fit: exact without noise; with noise, the angle spreads as a least-squares
+// fit's does, σ / sqrt(Σ (y − ȳ)²) for a wall seen head on.
+TEST(PerceptionScoring, TheIdealWallFitSpreadsAsTheNoiseSays) {
+  std::vector<Vec2> hits;
+  for (int i = 0; i < 11; ++i) hits.emplace_back(2.0, -0.5 + 0.1 * i);
+  std::mt19937_64 rng(3);
+  const Line exact = idealWallFit(hits, Vec2(0.0, 0.0), 0.0, rng);
+  EXPECT_NEAR(exact.r, 2.0, 1e-12);
+  EXPECT_NEAR(std::remainder(exact.alpha, 2 * M_PI), 0.0, 1e-12);
+  const double spread_y = std::sqrt(11 * 0.1 * 0.1 * (11 * 11 - 1) / 12.0);  // sqrt(Σ (y − ȳ)²)
+  for (const double sigma : {0.01, 0.03}) {
+    double sum2 = 0.0, r_sum2 = 0.0;
+    const int n = 4000;
+    for (int k = 0; k < n; ++k) {
+      const Line l = idealWallFit(hits, Vec2(0.0, 0.0), sigma, rng);
+      const double a = std::remainder(l.alpha, 2 * M_PI);
+      sum2 += a * a;
+      r_sum2 += (l.r - 2.0) * (l.r - 2.0);
+    }
+    const double expected = sigma / spread_y;
+    EXPECT_NEAR(std::sqrt(sum2 / n), expected, 0.1 * expected) << "σ = " << sigma;
+    EXPECT_NEAR(std::sqrt(r_sum2 / n), sigma / std::sqrt(11.0), 0.15 * sigma / std::sqrt(11.0));
+  }
+}
+
 TEST(PerceptionScoring, RatioOfNothingIsNaN) {
   EXPECT_TRUE(std::isnan(ratio(0, 0)));
   EXPECT_DOUBLE_EQ(ratio(1, 4), 0.25);

@@ -121,7 +121,8 @@ double quantile(std::vector<double> v, double q) {
 // Lines of both algorithms on the marble-free segments the node uses, with the σ the node
 // estimated for this sweep.
 void scoreLinesAt(const WallTruth& truth, const Pipeline& pipeline, const PoseData& data,
-                  const Pose2D& pose, const ScanResult& result, bool diagnose, Counts* counts) {
+                  const Pose2D& pose, const ScanResult& result, double noise,
+                  std::uint64_t noise_seed, bool diagnose, Counts* counts) {
   std::vector<bool> on_marble(data.scan.ranges.size(), false);
   for (const auto& m : result.marbles)
     for (int b = m.first_beam; b <= m.last_beam; ++b) on_marble[static_cast<std::size_t>(b)] = true;
@@ -132,12 +133,17 @@ void scoreLinesAt(const WallTruth& truth, const Pipeline& pipeline, const PoseDa
       splitSegments(wall_points, data.scan.angle_increment, pipeline.config().segments);
   const Pose2D to_robot = inverse(pose);
   std::vector<WallView> walls;
+  std::vector<Line> ideal;  // the bound: each wall's own points, fitted alone
+  std::mt19937_64 ideal_rng(streamSeed(noise_seed, 17));
   for (const auto& [wall, hits] : data.hits.wall_hits) {
     std::vector<Vec2> robot_hits;
     for (const Vec2& h : hits) robot_hits.push_back(toParent(to_robot, h));
     walls.push_back(wallView(
         transformLine(truth.walls()[static_cast<std::size_t>(wall)].line, to_robot), robot_hits));
+    if (robot_hits.size() >= 2)
+      ideal.push_back(idealWallFit(robot_hits, data.scan.mount, noise, ideal_rng));
   }
+  counts->lines["ideal_fit"] += scoreLines(ideal, walls);
   for (LineAlgorithm algorithm : {LineAlgorithm::kIncremental, LineAlgorithm::kSplitAndMerge}) {
     const auto lines = pipeline.extractLines(segments, algorithm, result.noise_sigma);
     const LineCounts c = scoreLines(lines, walls);
@@ -554,7 +560,9 @@ Counts runSeed(const World& world, const FreeSpace& free, const WallTruth& walls
     Pipeline pipeline(config);  // fresh: each pose is scored alone
     const ScanResult result = pipeline.processScan(0, data.scan, pose);
     counts.sigma_estimate.push_back(result.noise_sigma);
-    if (o.scores("lines")) scoreLinesAt(walls, pipeline, data, pose, result, o.diagnose, &counts);
+    if (o.scores("lines"))
+      scoreLinesAt(walls, pipeline, data, pose, result, noise, seed * 1000003 + i, o.diagnose,
+                   &counts);
     if (o.scores("lidar"))
       scoreLidarAt(world, free, marbles, data, pose, result, corners, config.lidar, o.diagnose,
                    &counts);
@@ -604,6 +612,12 @@ std::vector<Metric> metrics(const Counts& c, double noise) {
     rows.push_back({"lines " + name + " walls >= 1 m found", ratio(l.long_found, l.long_visible),
                     "ratio", Better::kHigher});
   }
+  // The bound under the same gate: a TLS fit to each wall's own points (idealWallFit).
+  const LineCounts ideal = c.lines.count("ideal_fit") ? c.lines.at("ideal_fit") : LineCounts{};
+  rows.push_back({"lines bound (ideal split) TP rate", ratio(ideal.found, ideal.visible), "ratio",
+                  Better::kNone});
+  rows.push_back({"lines bound (ideal split) walls >= 1 m found",
+                  ratio(ideal.long_found, ideal.long_visible), "ratio", Better::kNone});
   rows.push_back({"lidar sigma true", noise, "m", Better::kNone});
   rows.push_back(
       {"lidar sigma estimate median", quantile(c.sigma_estimate, 0.5), "m", Better::kNone});
@@ -766,12 +780,12 @@ int main(int argc, char** argv) {
       columns.push_back(std::move(col));
     }
     progress.finish();
-    std::cout << std::left << std::setw(36) << "metric" << std::setw(7) << "unit";
+    std::cout << std::left << std::setw(46) << "metric" << std::setw(7) << "unit";
     for (const Column& c : columns)
       std::cout << std::setw(24) << ("sigma=" + std::to_string(c.noise).substr(0, 4));
     std::cout << "\n";
     for (std::size_t r = 0; r < columns.front().pooled.size(); ++r) {
-      std::cout << std::left << std::setw(36) << columns.front().pooled[r].name << std::setw(7)
+      std::cout << std::left << std::setw(46) << columns.front().pooled[r].name << std::setw(7)
                 << columns.front().pooled[r].unit;
       for (const Column& c : columns) {
         std::ostringstream cell;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <tuple>
 
+#include "common/rng.h"
+
 namespace marblebot::perception::eval {
 
 int Matching::matched() const {
@@ -104,6 +106,17 @@ LineCounts scoreLines(const std::vector<Line>& lines, const std::vector<WallView
     c.long_found += matched[w];
   }
   return c;
+}
+
+Line idealWallFit(const std::vector<Vec2>& hits, const Vec2& mount, double sigma,
+                  std::mt19937_64& rng) {
+  std::vector<Vec2> noisy;
+  noisy.reserve(hits.size());
+  for (const Vec2& h : hits) {
+    const Vec2 beam = (h - mount).normalized();
+    noisy.push_back(h + sigma * standardNormal(rng) * beam);
+  }
+  return fitLine(noisy);
 }
 
 double ratio(long num, long den) {

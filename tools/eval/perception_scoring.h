@@ -6,9 +6,11 @@
 //  - visibility from the sensor alone (beams or pixels on the marble), never from a
 //    detector's parameters; glimpses (fewer) are counted apart;
 //  - a false detection near a wall corner is a corner detection;
-//  - line TP (visible walls matched by a line) and FP (lines matching no wall seen).
+//  - line TP (visible walls matched by a line) and FP (lines matching no wall seen);
+//  - the bound on line TP: one TLS fit to each wall's own noisy points (a perfect split).
 #pragma once
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,14 @@ constexpr double kLineMaxDalpha = 2.0 * M_PI / 180;  // rad
 // Lines and walls in the robot frame (where the line was measured: in the world frame an
 // angle error would be multiplied by the distance from the world origin into r).
 LineCounts scoreLines(const std::vector<Line>& lines, const std::vector<WallView>& walls);
+
+// The line an ideal extractor would give for one wall: its noise-free hits (robot frame),
+// each moved along its beam from `mount` by a N(0, sigma) range error as the lidar's noise
+// moves it, and fitted by total least squares. Scored with scoreLines, the lines of all
+// walls bound what any extractor can find at this noise under the match gate above: the
+// gate, not the split, is what the fit of a short far wall misses at σ = 0.03 m.
+Line idealWallFit(const std::vector<Vec2>& hits, const Vec2& mount, double sigma,
+                  std::mt19937_64& rng);
 
 // Ratios that read 0/0 as NaN (printed as such, never as a perfect score).
 double ratio(long num, long den);
