@@ -12,9 +12,12 @@ std::vector<Vec2> robotPoints(const Segment& segment) {
   return points;
 }
 
+double alphaSigma(const Line& line, double noise_sigma) {
+  return line.spread > 0.0 ? std::max(line.rms, noise_sigma) / line.spread : INFINITY;
+}
+
 bool acceptLine(const Line& line, const LineConfig& config) {
-  const double alpha_sigma =
-      line.spread > 0.0 ? std::max(line.rms, config.noise_sigma) / line.spread : INFINITY;
+  const double alpha_sigma = alphaSigma(line, config.noise_sigma);
   return line.npoints >= config.min_points && line.length() >= config.min_length &&
          line.rms <= config.distanceTolerance() && alpha_sigma <= config.max_alpha_sigma;
 }

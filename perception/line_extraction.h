@@ -20,13 +20,17 @@ struct LineConfig {
   double merge_alpha = 0.035;    // rad, split-and-merge: neighbours closer than this may merge
   // A line is reported only when its direction is known to this standard error
   // (max(rms, noise) / sqrt(Σu²)): short lines of few noisy points are guesses.
-  double max_alpha_sigma = 0.02;  // rad (1.15°)
+  double max_alpha_sigma = 0.03;  // rad (1.7°)
 
   double distanceTolerance() const { return distance_base + distance_sigmas * noise_sigma; }
 };
 
 // Robot-frame positions of a segment's points.
 std::vector<Vec2> robotPoints(const Segment& segment);
+
+// Standard error of a fitted line's direction, max(rms, noise) / sqrt(Σu²), in rad
+// (infinite for a line with no spread).
+double alphaSigma(const Line& line, double noise_sigma);
 
 // True when a candidate line is kept (enough points, long enough, residual small).
 bool acceptLine(const Line& line, const LineConfig& config);

@@ -11,6 +11,8 @@ lines:
   distance_base: 0.02             # m, + 3 σ: distance tolerance of a point to its line
   min_points: 5
   min_length: 0.25                # m
+  merge_alpha: 0.035              # rad, split-and-merge: neighbours closer may merge
+  max_alpha_sigma: 0.03           # rad, a line's direction must be known this well
 marbles:
   sphere_radius: 0.5              # m
   lidar_min_points: 5             # four noisy points cannot tell a far corner from an arc

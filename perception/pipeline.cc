@@ -171,6 +171,8 @@ PipelineConfig loadPipelineConfig(const std::string& path) {
   lines.read("distance_base", &c.lines.distance_base);
   lines.read("min_points", &c.lines.min_points);
   lines.read("min_length", &c.lines.min_length);
+  lines.read("merge_alpha", &c.lines.merge_alpha);
+  lines.read("max_alpha_sigma", &c.lines.max_alpha_sigma);
   lines.finish();
   ConfigMap marbles = root.section("marbles");
   marbles.read("sphere_radius", &c.lidar.sphere_radius);

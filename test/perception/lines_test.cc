@@ -103,6 +103,20 @@ TEST_P(Lines, NoisyRoomWithinEvaluationTolerances) {
   }
 }
 
+// A 1.6 m wall 5 m ahead at σ = 0.03 m: about 12 points on its line, its direction known
+// to about 0.023 rad (1.3°). Reported, it is within the evaluation's 2° most of the time; a
+// bound on the direction's standard error below that (0.02 rad, before 2026-12-18) threw
+// such walls away: split-and-merge, which drops a piece's end points, found 0 of 50
+// (evaluation: walls >= 1 m found, 0.85 at σ = 0.03 m).
+TEST_P(Lines, AShortFarWallAtHighNoiseIsMostlyFound) {
+  SyntheticWorld world{{{{5.0, -0.8}, {5.0, 0.8}}}, {}};
+  int found = 0;
+  for (unsigned seed = 1; seed <= 50; ++seed) {
+    found += hasLine(extract(world, Pose2D{}, 0.03, {}, seed), 5.0, 0.0);
+  }
+  EXPECT_GE(found, 30) << "of 50";
+}
+
 TEST_P(Lines, ReportsSupportAndResidual) {
   SyntheticWorld world{{{{2, -3}, {2, 3}}}, {}};
   const auto lines = extract(world, Pose2D{}, 0.02, {}, 7);
