@@ -194,9 +194,14 @@ void Mission::buildRoomQueue(const Vec2& robot) {
 }
 
 void Mission::enterRoom(int label) {
-  const RoomInfo* room = rooms_.room(label);
-  views_ = roomViews(rooms_.grid(), clearance_, label, rooms_.roomCells(label), room->interior,
-                     config_.viewpoints);
+  std::shared_ptr<const RoomViews>& cached = (*view_cache_)[label];
+  if (!cached) {
+    const RoomInfo* room = rooms_.room(label);
+    cached = std::make_shared<const RoomViews>(roomViews(rooms_.grid(), clearance_, label,
+                                                         rooms_.roomCells(label), room->interior,
+                                                         config_.viewpoints));
+  }
+  views_ = cached;
   views_used_.assign(views_->candidates.size(), false);
   views_done_ = 0;
   views_failed_ = 0;

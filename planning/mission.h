@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -212,7 +213,12 @@ class Mission {
   std::optional<std::vector<int>> room_plan_;
   std::string plan_policy_;
   std::deque<int> room_queue_;
-  std::optional<RoomViews> views_;  // of the current room
+  // Each room's candidate viewpoints, computed when the room is first entered (casting
+  // every candidate's view is the slow part of entering a room). They depend only on the
+  // map, the rooms and config_.viewpoints, so copies of a Mission share them.
+  using ViewCache = std::map<int, std::shared_ptr<const RoomViews>>;
+  std::shared_ptr<ViewCache> view_cache_ = std::make_shared<ViewCache>();
+  std::shared_ptr<const RoomViews> views_;  // of the current room
   std::vector<bool> views_used_;
   int views_done_ = 0;    // viewpoints of the current room reached (or seen on the way)
   int views_failed_ = 0;  // and given up

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <string>
 
+#include "common/clearance.h"
 #include "common/world.h"
 #include "planning/path_planner.h"
 #include "planning/room_graph.h"
@@ -158,6 +159,34 @@ TEST_F(SmallWorld, LookingAheadChangesNothing) {
         << "cell " << i;
   }
   EXPECT_GT(a.steps.size(), 50u);
+}
+
+// Copies of a mission share the rooms' viewpoints, computed once (the fuzz target copies
+// one mission per input): a copy that finds them computed steps exactly as a mission that
+// computes its own, room for room.
+TEST_F(SmallWorld, ACopyUsesTheRoomViewsAlreadyComputedAndStepsAlike) {
+  const Mission fresh(rooms, *planner, MissionConfig{});
+  Mission first(fresh), second(fresh), alone(rooms, *planner, MissionConfig{});
+  const Trace a = drive(first, world.robot_start, 20000);   // computes every room's views
+  const Trace b = drive(second, world.robot_start, 20000);  // finds them computed
+  const Trace c = drive(alone, world.robot_start, 20000);
+  ASSERT_EQ(b.steps.size(), c.steps.size());
+  for (std::size_t k = 0; k < b.steps.size(); ++k) {
+    ASSERT_EQ(b.steps[k].goal.position, c.steps[k].goal.position) << "tick " << k;
+    ASSERT_EQ(b.steps[k].status.state, c.steps[k].status.state) << "tick " << k;
+  }
+  EXPECT_EQ(a.log, c.log);
+  EXPECT_EQ(b.log, c.log);
+  // Each room its own views: the counts of candidates computed here, room by room.
+  const cv::Mat clearance = clearanceMetres(rooms.grid());
+  for (const int label : {1, 2}) {
+    const RoomViews views = roomViews(rooms.grid(), clearance, label, rooms.roomCells(label),
+                                      rooms.room(label)->interior, MissionConfig{}.viewpoints);
+    const std::string line = "room " + std::to_string(label) + ": " +
+                             std::to_string(views.candidates.size()) + " candidate viewpoints";
+    EXPECT_TRUE(anyLine(b.log, line)) << line;
+  }
+  EXPECT_EQ(second.status().state, "done");
 }
 
 // A restarted planner (--resume): what perception's map already knows counts as seen.
