@@ -70,11 +70,9 @@ if(TARGET log_check)
                        integration.fault_kill_perception integration.fault_sim_lost
                        integration.fault_planner_resume integration.fault_loss_realtime
                        integration.stack_netns_split PROPERTIES RUN_SERIAL TRUE)
-  # Known flaky: in realtime the robot sometimes stalls 60-90 s at room 5's viewpoints and
-  # once gave the room up (4 of 5 marbles); not diagnosed yet. Labelled `flaky`, so that
-  # tools/test leaves it out (`ctest -L flaky` runs it); docs/testing.md.
-  set_tests_properties(integration.mission_realtime_fiveroom PROPERTIES
-                       LABELS "integration;flaky")
+  # mission_realtime_fiveroom was labelled flaky until 2026-12-18 (a 60-90 s stall at room
+  # 5); 15 of 15 runs then passed without it, 2 of 2 under ASan (docs/testing.md).
+  set_tests_properties(integration.mission_realtime_fiveroom PROPERTIES RUN_SERIAL TRUE)
   foreach(t mission_realtime_smallworld mission_realtime_fiveroom fault_kill_control
           fault_kill_perception fault_sim_lost fault_planner_resume stack_nothing_lost
           stack_netns_split)
