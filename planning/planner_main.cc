@@ -385,10 +385,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "marblebot-planner: the mission. Searches every room (viewpoints that cover its free\n"
       "floor), collects every marble perception reports, finishes fast. Map and room labels\n"
-      "from the world file; marbles from MARBLES, MARBLE_EVENT and SIM_STATUS. Subscribes the "
-      "pose\n"
-      "(POSE_TRUTH), MARBLES, MARBLE_EVENT, SIM_STATUS, SCAN, ROOM_PLAN; publishes GOAL and\n"
-      "MISSION every tick, PATH on change. Exit 0 when the mission is done, 1 otherwise."};
+      "from the world file; marbles from MARBLES, MARBLE_EVENT and SIM_STATUS (the\n"
+      "simulator's count). Subscribes the pose (POSE_TRUTH), MARBLES, MARBLE_EVENT,\n"
+      "SIM_STATUS, SCAN, ROOM_PLAN; publishes GOAL and MISSION every tick, PATH on change.\n"
+      "Exit 0 when the mission is done, 1 otherwise."};
   Options o;
   mb::addLcmUrlOption(app, o.url);
   app.add_option("--world", o.world, "world YAML or floor-plan PNG (its map and rooms only)")
