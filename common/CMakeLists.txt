@@ -15,6 +15,7 @@ marblebot_library(marblebot_common
 
 marblebot_library(marblebot_lcm_node
   SOURCES lcm_node.cc lcm_datagram_filter.cc lcm_log_feed.cc scan_message.cc pose_message.cc
+          sim_status_message.cc
           tick_ledger.cc tick_timing.cc
   DEPS marblebot_core marblebot::lcmtypes nlohmann_json::nlohmann_json)
 

@@ -13,11 +13,11 @@
 #include <marblebot/marble_event_t.hpp>
 #include <marblebot/mission_status_t.hpp>
 #include <marblebot/room_plan_t.hpp>
-#include <marblebot/sim_status_t.hpp>
 #include <nlohmann/json.hpp>
 
 #include "common/lcm_node.h"
 #include "common/log.h"
+#include "common/sim_status_message.h"
 #include "common/world.h"
 #include "learning/event_message.h"
 #include "learning/find_store.h"
@@ -157,13 +157,14 @@ class LearnerNode {
 
   // The simulator's count of collected marbles: the check that no MARBLE_EVENT was lost.
   void onSimStatus(const sim_status_t& m) {
-    if (m.marbles_remaining < 0 || m.marbles_remaining > m.marbles_total) {
+    const auto count = simCountFromMessage(m);
+    if (!count) {
       node_.countDropped();
       if (++drops_logged_ <= 5)
         logWarn("dropped a message on SIM_STATUS: marbles_remaining not within 0..marbles_total");
       return;
     }
-    sim_collected_ = std::max(sim_collected_, m.marbles_total - m.marbles_remaining);
+    sim_collected_ = std::max(sim_collected_, count->collected);
   }
 
   // The run goes into the store once its mission has ended (a crash before loses it). A run

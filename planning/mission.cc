@@ -81,7 +81,6 @@ void Mission::onMarbles(std::int64_t utime, const std::vector<MarbleSighting>& m
 
 void Mission::onCollected(const Vec2& position, int remaining) {
   status_.marbles_collected += remaining_ < 0 ? 1 : std::max(0, remaining_ - remaining);
-  if (remaining_ < 0 || remaining < remaining_) remaining_ = remaining;
   int best = -1;
   double best_d = config_.marble_match;
   for (const auto& [id, m] : marbles_) {
@@ -93,7 +92,7 @@ void Mission::onCollected(const Vec2& position, int remaining) {
       (best >= 0 ? " (marble " + std::to_string(best) + ")" : " (not one it had seen)") + ", " +
       std::to_string(remaining) + " remaining");
   // At once: the simulator ends the run with the last marble, there may be no next tick.
-  if (remaining == 0 && !ended()) end(Phase::kDone, "all_collected");
+  noteRemaining(remaining);
 }
 
 void Mission::onSimCount(int collected, int remaining) {
@@ -104,7 +103,11 @@ void Mission::onSimCount(int collected, int remaining) {
         " of them not heard on MARBLE_EVENT; " + std::to_string(remaining) + " remaining");
     status_.marbles_collected = collected;
   }
-  if (remaining_ < 0 || remaining < remaining_) remaining_ = remaining;
+  noteRemaining(remaining);
+}
+
+void Mission::noteRemaining(int remaining) {
+  if (remaining_ < 0 || remaining < remaining_) remaining_ = remaining;  // counts only fall
   if (remaining_ == 0 && !ended()) end(Phase::kDone, "all_collected");
 }
 

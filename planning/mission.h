@@ -198,6 +198,8 @@ class Mission {
   // Follows the target, writing this tick's goal; false when it stopped being the target.
   bool follow(const Vec2& robot, std::int64_t utime, MissionGoal* goal);
   void end(Phase phase, const std::string& reason);
+  // The fewest marbles left that MARBLE_EVENT or SIM_STATUS has said; none ends the mission.
+  void noteRemaining(int remaining);
   void updateState();  // status_.state from the phase
 
   const RoomGraph& rooms_;

@@ -23,11 +23,6 @@ std::optional<Vec2> collectedAt(const marble_event_t& msg, bool* bad) {
   return Vec2(msg.x, msg.y);
 }
 
-std::optional<SimCount> simCountFromMessage(const sim_status_t& msg) {
-  if (msg.marbles_remaining < 0 || msg.marbles_remaining > msg.marbles_total) return std::nullopt;
-  return SimCount{msg.marbles_total - msg.marbles_remaining, msg.marbles_remaining};
-}
-
 std::optional<std::vector<int>> roomsFromMessage(const room_plan_t& msg) {
   if (msg.nrooms != static_cast<int>(msg.rooms.size())) return std::nullopt;
   return std::vector<int>(msg.rooms.begin(), msg.rooms.end());

@@ -1,13 +1,12 @@
 // The planner node's inputs -> the Mission's: MARBLES as sightings, MARBLE_EVENT as a
-// collection, SIM_STATUS as the simulator's count, ROOM_PLAN's rooms. Bad input comes back as a
-// problem for the node to count and drop (never a throw): a message the node and the fuzz target
-// judge the same way.
+// collection, ROOM_PLAN's rooms (SIM_STATUS: common/sim_status_message.h). Bad input comes
+// back as a problem for the node to count and drop (never a throw): a message the node and
+// the fuzz target judge the same way.
 #pragma once
 
 #include <marblebot/marble_event_t.hpp>
 #include <marblebot/marble_list_t.hpp>
 #include <marblebot/room_plan_t.hpp>
-#include <marblebot/sim_status_t.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,14 +28,6 @@ std::optional<Sightings> sightingsFromMessage(const marble_list_t& msg);
 // Where a marble was collected; nullopt for an event that is not a collection. *bad is set
 // when the position is not finite (the event is then unusable).
 std::optional<Vec2> collectedAt(const marble_event_t& msg, bool* bad);
-
-struct SimCount {
-  int collected = 0;
-  int remaining = 0;
-};
-
-// The simulator's count of marbles; nullopt unless 0 <= marbles_remaining <= marbles_total.
-std::optional<SimCount> simCountFromMessage(const sim_status_t& msg);
 
 // The room order; nullopt when nrooms does not match the list.
 std::optional<std::vector<int>> roomsFromMessage(const room_plan_t& msg);

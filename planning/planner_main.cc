@@ -33,6 +33,7 @@
 #include "common/log.h"
 #include "common/log_limit.h"
 #include "common/pose_message.h"
+#include "common/sim_status_message.h"
 #include "common/world.h"
 #include "planning/mission.h"
 #include "planning/mission_messages.h"
@@ -211,7 +212,7 @@ class PlannerNode {
   // The simulator's count: --resume takes the mission over from it, and a collection whose
   // MARBLE_EVENT was lost is caught up from it (the last one would leave the run undone).
   void onSimStatus(const mb::sim_status_t& m) {
-    const auto count = pl::simCountFromMessage(m);
+    const auto count = mb::simCountFromMessage(m);
     if (!count) return drop("SIM_STATUS", "marbles_remaining: not within 0..marbles_total");
     sim_status_ = m;
     if (resume_pending_) return;  // resumed() takes the count

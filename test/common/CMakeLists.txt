@@ -5,7 +5,8 @@ marblebot_test(common_test
   DEPS marblebot_common)
 add_dependencies(common_test marblebot-world marblebot-draw-world)
 
-marblebot_test(lcm_node_test SOURCES lcm_node_test.cc lcm_log_feed_test.cc tick_ledger_test.cc pose_message_test.cc DEPS marblebot_lcm_node)
+marblebot_test(lcm_node_test SOURCES lcm_node_test.cc lcm_log_feed_test.cc tick_ledger_test.cc pose_message_test.cc
+               sim_status_message_test.cc DEPS marblebot_lcm_node)
 
 # The shared helpers: random draws, the log limit, data-file lookup, grid traversal, wall
 # distances, the config-file reader.

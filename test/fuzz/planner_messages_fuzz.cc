@@ -14,6 +14,7 @@
 
 #include "common/lcm_node.h"
 #include "common/pose_message.h"
+#include "common/sim_status_message.h"
 #include "common/world.h"
 #include "planning/mission.h"
 #include "planning/mission_messages.h"
@@ -85,7 +86,7 @@ void handle(pl::Mission& mission, int channel, const std::vector<std::uint8_t>& 
     default: {
       mb::sim_status_t m;
       if (!mb::decodeMessage(bytes.data(), bytes.size(), m)) return;
-      const auto count = pl::simCountFromMessage(m);
+      const auto count = mb::simCountFromMessage(m);
       if (count) mission.onSimCount(count->collected, count->remaining);
       (void)mission.takeLog();
     }
