@@ -68,7 +68,7 @@ expected_beams: 180
 expected_width: 640
 expected_height: 480
 lines: {theta_max: 0.004, theta_sigmas: 2.5, distance_base: 0.03, min_points: 7, min_length: 0.4,
-        merge_alpha: 0.05, max_alpha_sigma: 0.03}
+        merge_alpha: 0.05, max_alpha_sigma: 0.04}
 marbles: {sphere_radius: 0.6, lidar_min_points: 6, camera_min_inliers: 11}
 fusion: {gate: 0.7, confirm_hits: 3, drop_misses: 6}
 map: {resolution: 0.05, width: 300, height: 200, origin: [-7.5, -5.0]}
@@ -85,7 +85,7 @@ map: {resolution: 0.05, width: 300, height: 200, origin: [-7.5, -5.0]}
   EXPECT_EQ(c.lines.min_points, 7);
   EXPECT_DOUBLE_EQ(c.lines.min_length, 0.4);
   EXPECT_DOUBLE_EQ(c.lines.merge_alpha, 0.05);
-  EXPECT_DOUBLE_EQ(c.lines.max_alpha_sigma, 0.03);
+  EXPECT_DOUBLE_EQ(c.lines.max_alpha_sigma, 0.04);
   EXPECT_DOUBLE_EQ(c.lidar.sphere_radius, 0.6);
   EXPECT_DOUBLE_EQ(c.camera.sphere_radius, 0.6);  // one radius for both
   EXPECT_EQ(c.lidar.min_points, 6);
