@@ -49,7 +49,9 @@ struct LidarMarbleConfig {
   double max_radius_tolerance = 0.5;  // or within ±50 % and (SSE fixed − SSE free) / σ²
   double radius_chi2 = 6.6;           // at most this (χ²₁, 99 %): no clearly other radius
   double line_chi2 = 5.0;             // (SSE line − SSE circle) / σ² at least this
-  double corner_chi2 = 5.0;           // (SSE circle − SSE two lines) / σ² at most this
+  double corner_chi2 = 6.0;           // (SSE circle − SSE two lines) / σ² at most this
+  double right_corner_chi2 = -1.0;    // (SSE right-angled corner − SSE circle) / σ² at
+                                      // least this (−inf: off)
   int faces_context = 2;  // points beyond each end for the corner-with-faces test (0: off)
   double faces_z = 0.0;   // ... two lines explaining window + context below this χ² quantile
                           // (z-score: 0 = the median) make it a block's corner

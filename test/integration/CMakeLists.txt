@@ -33,3 +33,15 @@ foreach(part common sim perception control planning learning tools stack)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()
 endforeach()
+
+# Label `long`: the whole fiveroom missions, 35-76 s each in the sanitizer tree. They run in
+# build/ (tools/test) every time; CI's sanitizer phase leaves them out (SANITIZE_EXCLUDE in
+# .ci/run) to stay inside its 30-minute budget, the smallworld missions and the bus fuzz
+# test covering the same code there. `tools/sanitize asan` alone runs them too
+# (docs/testing.md, "CI").
+foreach(t mission_fiveroom mission_chain_determinism mission_realtime_fiveroom
+        fault_planner_resume stack_nothing_lost learning_mission)
+  if(TEST integration.${t})
+    set_property(TEST integration.${t} APPEND PROPERTY LABELS long)
+  endif()
+endforeach()

@@ -141,6 +141,23 @@ TEST(CameraMarbles, OccludedByAWall) {
   EXPECT_NEAR(found[0].distance, 4.0, 0.08 * 4.0);
 }
 
+TEST(CameraMarbles, SplitByAPostIsOneMarble) {
+  // A thin grey post in front of a marble cuts its disc into two blobs; each half's outer
+  // arc fits the same sphere, which is one marble, not two (the duplicate test).
+  for (double d : {1.5, 2.5}) {
+    SyntheticImage image;
+    image.drawMarble(d, 0.0);
+    const cv::Vec3d c = image.project(d, 0.0);
+    const int half_width = std::max(1, static_cast<int>(0.08 * c[2]));
+    cv::rectangle(image.rgb, cv::Point(int(c[0]) - half_width, 0),
+                  cv::Point(int(c[0]) + half_width, 239), cv::Scalar(90, 90, 90), cv::FILLED);
+    CameraMarbleDetector detector;
+    const auto found = detector.detect(image.frame(), Pose2D{});
+    ASSERT_EQ(found.size(), 1u) << d;
+    EXPECT_NEAR(found[0].distance, d, 0.08 * d) << d;
+  }
+}
+
 TEST(CameraMarbles, ShadedMarble) {
   // A darker lower half, as a lit sphere would be, is still the same marble.
   SyntheticImage image;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "synthetic.h"
 
@@ -178,6 +179,22 @@ int farBlockDetections(const LidarMarbleConfig& base) {
 TEST(LidarMarbles, AFarBlockSeenOffItsDiagonalIsRarelyAMarble) {
   // Without the short-face test: 17 of 600.
   EXPECT_LE(farBlockDetections(LidarMarbleConfig{}), 2) << "of 600 sweeps";
+}
+
+// The right-angled corner model alone (every other test of a corner's context off) takes
+// most of those far block corners: the window's own points fit two perpendicular faces
+// within the noise, an arc's do not.
+TEST(LidarMarbles, ARightAngledCornerFitsAFarBlocksPointsBetterThanACircle) {
+  LidarMarbleConfig context_off;
+  context_off.short_face_points = 0;
+  context_off.faces_context = 0;
+  context_off.wall_run_points = 1000;
+  LidarMarbleConfig without = context_off;
+  without.right_corner_chi2 = -std::numeric_limits<double>::infinity();
+  const int with_test = farBlockDetections(context_off);
+  const int without_test = farBlockDetections(without);
+  EXPECT_GE(without_test, 20) << "of 600 sweeps: the far blocks should test the corner model";
+  EXPECT_LE(with_test, without_test / 2) << "of 600 sweeps, " << without_test << " without it";
 }
 
 // The 45° block of AFarBlockCornerAtHighNoiseIsNoMarble, 4–7 m away and up to 0.3 rad off the
