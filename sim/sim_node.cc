@@ -132,10 +132,12 @@ class SimNode {
       }
       if (sim_.allCollected()) {
         reason = "all_collected";
+        awaitLastAnswer();
         break;
       }
       if (options_.max_sim_time > 0 && sim_.simTime() >= options_.max_sim_time - 1e-9) {
         reason = "max_sim_time";
+        awaitLastAnswer();
         break;
       }
       const auto wait_start = Clock::now();
@@ -316,6 +318,27 @@ class SimNode {
     apply(gate_.take());
     node_.ledger().answered("DRIVE", gate_.expectedTick());
     return true;
+  }
+
+  // Lockstep: the last tick published is answered, like every tick before it, before the
+  // sim says it is stopping (its DRIVE is not applied: the run is over). Without the wait
+  // the nodes' answers to it raced the "stopping" HEARTBEAT, on which the planner exits:
+  // one of two determinism runs under load lacked the last GOAL, DRIVE, MISSION and the
+  // planner's QUIT. A SIM_CONTROL meanwhile (that QUIT) does not cut the wait short.
+  void awaitLastAnswer() {
+    if (!lockstep_) return;
+    gate_.startWaiting(Clock::now());
+    while (!gate_.answered()) {
+      if (LcmNode::stopRequested()) return;
+      const auto now = Clock::now();
+      if (gate_.expired(now)) {
+        node_.ledger().skipped("DRIVE", "timeout");
+        return;
+      }
+      node_.spinOnce(gate_.waitMs(now));
+    }
+    gate_.take();
+    node_.ledger().answered("DRIVE", gate_.expectedTick());
   }
 
   // Handles every message already waiting, without blocking.

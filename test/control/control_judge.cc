@@ -30,6 +30,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "common/cli.h"
 #include "common/input_error.h"
@@ -116,8 +118,9 @@ struct Judge {
   mb::pose2d_t pose{};
   bool collected = false;
   std::set<std::int64_t> scan_ticks;
+  std::vector<std::int64_t> drive_ticks;
   std::int64_t drives = 0;
-  std::int64_t untagged = 0;  // DRIVE with a tick no SCAN had
+  std::int64_t untagged = 0;  // DRIVE with a tick no SCAN had, counted at the end
   std::int64_t moving_after_stale = 0;
   std::int64_t zero_after_stale = 0;
   std::int64_t control_decode_errors = 0;
@@ -173,7 +176,9 @@ int runJudge(Judge& j, const std::string& url) {
                                    [&](const mb::laser_scan_t& m) { j.scan_ticks.insert(m.tick); });
   node.subscribe<mb::drive_command_t>("DRIVE", [&](const mb::drive_command_t& m) {
     ++j.drives;
-    if (!j.scan_ticks.count(m.tick)) ++j.untagged;
+    // Checked at the end: two senders' packets can reach this socket out of order (on
+    // loopback each sender's CPU queues its own), so a DRIVE may come before its SCAN.
+    j.drive_ticks.push_back(m.tick);
     // Deadman: once the last GOAL is older than control's 1 s, every DRIVE must be a stop.
     if (j.stop_goal_after >= 0 && m.utime * 1e-6 > j.stop_goal_after + 1.15) {
       const bool moving = std::abs(m.linear) > 1e-9 || std::abs(m.angular) > 1e-9;
@@ -274,6 +279,7 @@ int runJudge(Judge& j, const std::string& url) {
   } else if (j.final_collisions > 0) {
     j.failure = "wall collisions: " + std::to_string(j.final_collisions);
   }
+  for (std::int64_t tick : j.drive_ticks) j.untagged += j.scan_ticks.count(tick) == 0;
   if (j.untagged > 0) j.failure = "DRIVE with a tick no SCAN had: " + std::to_string(j.untagged);
   if (j.drives == 0) j.failure = "no DRIVE";
   if (j.stop_goal_after >= 0) {

@@ -48,13 +48,15 @@ def lockstep(folder):
     for name, summary in nodes.items():
         nothing_skipped(name, summary)
     # The sim stepped ticks 0 .. ticks-1, each on its DRIVE; tick `ticks` was published
-    # last, and perception (which waits for nobody) answered it as well.
-    want = {("sim", "DRIVE"): (ticks, 0), ("perception", "SCAN"): (ticks + 1, 0),
-            ("perception", "CAMERA"): (ticks + 1, 0), ("planner", "POSE_TRUTH"): (ticks + 1, 1),
-            ("planner", "MARBLES"): (ticks + 1, 1), ("control", "SCAN"): (ticks + 1, 1)}
-    for (name, stream), (n, slack) in want.items():
+    # last, and the sim waited for its DRIVE as well before it stopped (it is not applied),
+    # so every node answered all ticks + 1 of them (until 2026-12-21 the planner and control
+    # could miss the last one, racing the sim's "stopping" HEARTBEAT).
+    want = {("sim", "DRIVE"), ("perception", "SCAN"), ("perception", "CAMERA"),
+            ("planner", "POSE_TRUTH"), ("planner", "MARBLES"), ("control", "SCAN")}
+    for name, stream in sorted(want):
+        n = ticks + 1
         got = nodes[name]["inputs"].get(stream, {}).get("answered", 0)
-        if not n - slack <= got <= n:
+        if got != n:
             fail(f"{name} answered {got} {stream} ticks of {n} published")
     print(f"PASS: {ticks} ticks, every one answered by every node, nothing skipped or late")
 

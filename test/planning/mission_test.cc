@@ -382,6 +382,10 @@ TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
       });
   for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
   EXPECT_TRUE(said_unreachable) << "MISSION says so";
+  // On the very tick of the sighting, not only later (a viewpoint given up says it too).
+  ASSERT_GT(run.steps.size(), 5u);
+  EXPECT_EQ(run.steps[5].status.state, "unreachable") << "the tick of the sighting";
+  EXPECT_NE(run.steps[4].status.state, "unreachable") << "and not before it";
   EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00) not chased: too close to a wall"))
       << "a log line names it";
   EXPECT_EQ(mission.status().state, "done") << "and the mission moves on";

@@ -106,6 +106,27 @@ std::vector<std::vector<double>> euclidean(const std::vector<Vec2>& p) {
   return d;
 }
 
+TEST(Oracle, APointInAWallSnapsOnlyWithinTheSnapRadius) {
+  // 1 m cells, no robot radius, a snap radius of one cell: a wall cell next to a free one
+  // snaps to it; one whose only free cell is diagonal (sqrt(2) cells away) does not.
+  const GridMap map = textMap({"#######",  //
+                               "#.....#",  //
+                               "#.....#",  //
+                               "##....#",  //
+                               "###...#",  //
+                               "#######"},
+                              1.0);
+  const Oracle oracle(map, {0.0, 1, 1.0});
+  const Vec2 goal(4.5, 4.5);
+  ASSERT_TRUE(oracle.freeAt(goal));
+  ASSERT_FALSE(oracle.freeAt({1.5, 2.5}));
+  const auto beside = oracle.length({1.5, 2.5}, goal);  // wall; free cell 1 m east
+  ASSERT_TRUE(beside);
+  EXPECT_GE(*beside, std::hypot(2.0, 2.0) - 1e-9) << "from the free cell it snapped to";
+  EXPECT_LT(*beside, 4.0);
+  EXPECT_FALSE(oracle.length({1.5, 1.5}, goal)) << "its free cell is diagonal, beyond 1 m";
+}
+
 TEST(HeldKarp, MatchesBruteForceOnEightPoints) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 50.0);
