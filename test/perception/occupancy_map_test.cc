@@ -139,6 +139,42 @@ TEST(OccupancyMap, BeamsFromOutsideClearTheCellsInside) {
   EXPECT_TRUE(map.known(col, row));
   ASSERT_TRUE(map.cellOf(Vec2(-3.0, 0.05), &col, &row));
   EXPECT_TRUE(map.known(col, row));
+  // The sensor 0.5 m outside (0.2 m ahead of the robot): the 10 m beams reach 4.5 m, and
+  // the map is cleared that far (some cell of the column, or row, at 4.3 m; the beams
+  // fan out 2.3 cm of y apart per metre).
+  OccupancyMap east(smallGrid());
+  const Pose2D west_of{-5.7, 0.05, 0.0};
+  east.integrate(makeScan({}, west_of), west_of);
+  ASSERT_TRUE(east.cellOf(Vec2(4.3, 0.05), &col, &row));
+  bool column_known = false;
+  for (int r = 0; r < east.height(); ++r) column_known |= east.known(col, r);
+  EXPECT_TRUE(column_known) << "up to the beams' end";
+  OccupancyMap north(smallGrid());  // the same from the south, looking north
+  const Pose2D south_of{0.05, -5.7, M_PI / 2};
+  north.integrate(makeScan({}, south_of), south_of);
+  ASSERT_TRUE(north.cellOf(Vec2(0.05, 4.3), &col, &row));
+  bool row_known = false;
+  for (int c = 0; c < north.width(); ++c) row_known |= north.known(c, row);
+  EXPECT_TRUE(row_known) << "up to the beams' end";
+}
+
+// Only the scan's own beams are integrated: a scan of one beam east, whose vector still
+// holds a second range past its end (capacity 2, size 1), touches nothing to the north,
+// where that second beam would point.
+TEST(OccupancyMap, OnlyTheScansBeamsAreIntegrated) {
+  OccupancyMap map(smallGrid());
+  Scan scan = makeScan({}, Pose2D{});
+  scan.angle_min = 0.0;
+  scan.angle_increment = M_PI / 2;
+  scan.ranges.assign({2.0, 2.0});
+  scan.ranges.pop_back();
+  map.integrate(scan, Pose2D{});
+  int col = 0, row = 0;
+  ASSERT_TRUE(map.cellOf(Vec2(1.0, 0.05), &col, &row));
+  EXPECT_TRUE(map.known(col, row)) << "the beam east";
+  const Vec2 sensor = scan.mount;  // 0.2 m ahead of the robot
+  ASSERT_TRUE(map.cellOf(sensor + Vec2(0.05, 1.0), &col, &row));
+  EXPECT_FALSE(map.known(col, row)) << "no beam north";
 }
 
 TEST(OccupancyMap, NoReturnBeamsClearToMaxRange) {

@@ -195,6 +195,16 @@ TEST(RoomGraphBadInput, LabelsOfAnotherSizeAreRefused) {
   const cv::Mat small = t.labels(cv::Rect(0, 0, 10, 10));
   EXPECT_THROW(buildRoomGraph(testing::gridFromImage(t.map), small, RoomSource::kLabelImage),
                std::invalid_argument);
+  // Off in one dimension only, narrower or shorter: refused for their size, by name.
+  for (const cv::Rect part : {cv::Rect(0, 0, t.labels.cols - 1, t.labels.rows),
+                              cv::Rect(0, 0, t.labels.cols, t.labels.rows - 1)}) {
+    try {
+      buildRoomGraph(testing::gridFromImage(t.map), t.labels(part), RoomSource::kLabelImage);
+      ADD_FAILURE() << "accepted labels of " << part.width << " x " << part.height;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("room labels are"), std::string::npos) << e.what();
+    }
+  }
   cv::Mat floating;
   t.labels.convertTo(floating, CV_32F);
   EXPECT_THROW(buildRoomGraph(testing::gridFromImage(t.map), floating, RoomSource::kLabelImage),

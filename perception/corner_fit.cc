@@ -1,0 +1,79 @@
+#include "perception/corner_fit.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "perception/line_fit.h"
+
+namespace marblebot::perception {
+
+// SSE of the best two-line model (split at the point farthest from the chord); 0 when the
+// window is too short to tell (two lines fit four points exactly).
+double twoLineSse(std::span<const Vec2> points) {
+  const std::size_t n = points.size();
+  if (n < 5) return 0.0;
+  const Vec2 a = points.front(), dir = (points.back() - a).normalized();
+  std::size_t k = 1;
+  double best = -1.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 d = points[i] - a;
+    const double dist = std::abs(dir.x() * d.y() - dir.y() * d.x());
+    if (dist > best) best = dist, k = i;
+  }
+  auto sse = [](std::span<const Vec2> part) {
+    if (part.size() < 3) return 0.0;
+    const Line line = fitLine(part);
+    return line.rms * line.rms * static_cast<double>(part.size());
+  };
+  // The corner point may belong to either line: take the better split.
+  const double with_first = sse(points.subspan(0, k + 1)) + sse(points.subspan(k + 1));
+  const double with_second = sse(points.subspan(0, k)) + sse(points.subspan(k));
+  return std::min(with_first, with_second);
+}
+
+// SSE of the best right-angled corner: two perpendicular lines, the first through
+// points[0, k) and the second through points[k, n), over every split with two points or
+// more on each face. For one split and the unit vector u (the first face along u, the
+// second across it, so u is the second face's normal and Ru the first's), each face's
+// best line passes through its points' mean, so
+//   SSE(u) = (Ru)ᵀ C₁ (Ru) + uᵀ C₂ u = uᵀ (Rᵀ C₁ R + C₂) u
+// with C the faces' scatter matrices and R the quarter turn: the best direction's SSE is
+// the smallest eigenvalue of that 2×2 matrix. Three parameters and the split, against the
+// free two-line model's four: a far block corner (buildings' corners are right angles) fits
+// it within the noise, while a marble's arc, whose tangent turns smoothly, does not.
+double rightCornerSse(std::span<const Vec2> points) {
+  const std::size_t n = points.size();
+  if (n < 4) return 0.0;
+  // Prefix sums of x, y, x², xy, y².
+  std::vector<Eigen::Matrix<double, 5, 1>> prefix(n + 1, Eigen::Matrix<double, 5, 1>::Zero());
+  const Vec2 origin = points[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 d = points[i] - origin;
+    Eigen::Matrix<double, 5, 1> r;
+    r << d.x(), d.y(), d.x() * d.x(), d.x() * d.y(), d.y() * d.y();
+    prefix[i + 1] = prefix[i] + r;
+  }
+  auto scatter = [&](std::size_t begin, std::size_t end) {
+    const Eigen::Matrix<double, 5, 1> s = prefix[end] - prefix[begin];
+    const double m = static_cast<double>(end - begin);
+    Eigen::Matrix2d c;
+    c << s(2) - s(0) * s(0) / m, s(3) - s(0) * s(1) / m, s(3) - s(0) * s(1) / m,
+        s(4) - s(1) * s(1) / m;
+    return c;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 2; k + 2 <= n; ++k) {
+    const Eigen::Matrix2d first = scatter(0, k), second = scatter(k, n);
+    // Rᵀ C R for the quarter turn R swaps the diagonal and negates the off-diagonal.
+    const double a = first(1, 1) + second(0, 0), c = first(0, 0) + second(1, 1);
+    const double b = -first(0, 1) + second(0, 1);
+    const double smallest = 0.5 * (a + c - std::sqrt((a - c) * (a - c) + 4.0 * b * b));
+    best = std::min(best, std::max(0.0, smallest));
+  }
+  return best;
+}
+
+}  // namespace marblebot::perception

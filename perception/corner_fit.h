@@ -1,0 +1,21 @@
+// Corner models for the lidar marble tests: how well two lines explain a window of scan
+// points, as a sum of squared residuals (m²) to weigh against a circle's in units of σ²
+// (perception/lidar_marbles.cc, tests 5 and 5b of docs/perception.md).
+#pragma once
+
+#include <span>
+
+#include "common/geometry.h"
+
+namespace marblebot::perception {
+
+// SSE of the best two-line model, free angle: split at the point farthest from the chord
+// (that point on either side); 0 when the window has fewer than 5 points (two lines fit
+// four points exactly).
+double twoLineSse(std::span<const Vec2> points);
+
+// SSE of the best right-angled corner: two perpendicular lines, over every split with two
+// points or more on each side; 0 below 4 points.
+double rightCornerSse(std::span<const Vec2> points);
+
+}  // namespace marblebot::perception

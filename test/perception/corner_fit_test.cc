@@ -1,0 +1,58 @@
+// The corner models of the lidar marble tests on exact corners: a right-angled corner is
+// fitted exactly by both models at any orientation, a 120° corner only by the free one.
+#include "perception/corner_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace marblebot::perception {
+namespace {
+
+// Five points on each of two faces meeting at the origin: the first along `first`
+// (towards the corner), the second along `second` (away from it).
+std::vector<Vec2> corner(double first, double second) {
+  std::vector<Vec2> points;
+  for (int i = 0; i < 5; ++i) {
+    const double t = 1.0 - 0.225 * i;
+    points.emplace_back(t * std::cos(first), t * std::sin(first));
+  }
+  for (int i = 4; i >= 0; --i) {
+    const double t = 1.0 - 0.225 * i;
+    points.emplace_back(t * std::cos(second), t * std::sin(second));
+  }
+  return points;
+}
+
+TEST(CornerFit, ARightAngledCornerFitsBothModelsExactlyAtAnyOrientation) {
+  for (double theta : {0.0, 0.3, 0.7, 2.0, -1.2}) {
+    const std::vector<Vec2> points = corner(theta + M_PI / 2, theta);
+    EXPECT_NEAR(rightCornerSse(points), 0.0, 1e-12) << theta;
+    EXPECT_NEAR(twoLineSse(points), 0.0, 1e-12) << theta;
+  }
+}
+
+TEST(CornerFit, A120DegreeCornerFitsOnlyTheFreeModel) {
+  for (double theta : {0.0, 0.7}) {
+    const std::vector<Vec2> points = corner(theta + 2.0 * M_PI / 3, theta);
+    EXPECT_NEAR(twoLineSse(points), 0.0, 1e-12) << theta;
+    EXPECT_GT(rightCornerSse(points), 0.01) << theta;
+  }
+}
+
+TEST(CornerFit, AStraightLineIsNoRightAngledCorner) {
+  std::vector<Vec2> points;
+  for (int i = 0; i < 10; ++i) points.emplace_back(0.1 * i, 0.05 * i);
+  EXPECT_NEAR(twoLineSse(points), 0.0, 1e-12);  // a straight line is a corner of 180°
+  EXPECT_GT(rightCornerSse(points), 0.003);
+}
+
+TEST(CornerFit, TooFewPointsToTell) {
+  const std::vector<Vec2> four{{0, 0}, {1, 0}, {1, 1}, {0, 2}};
+  EXPECT_EQ(twoLineSse(four), 0.0);
+  EXPECT_EQ(rightCornerSse(std::span<const Vec2>(four).first(3)), 0.0);
+}
+
+}  // namespace
+}  // namespace marblebot::perception
