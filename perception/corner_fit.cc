@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 #include "perception/line_fit.h"
 
@@ -47,26 +46,29 @@ double twoLineSse(std::span<const Vec2> points) {
 double rightCornerSse(std::span<const Vec2> points) {
   const std::size_t n = points.size();
   if (n < 4) return 0.0;
-  // Prefix sums of x, y, x², xy, y².
-  std::vector<Eigen::Matrix<double, 5, 1>> prefix(n + 1, Eigen::Matrix<double, 5, 1>::Zero());
+  // Sums of x, y, x², xy, y² (about the first point): of the whole window, and of its
+  // head points[0, k) as k grows, so that each split's two scatters cost O(1).
+  using Sums = Eigen::Matrix<double, 5, 1>;
   const Vec2 origin = points[0];
-  for (std::size_t i = 0; i < n; ++i) {
+  auto termsOf = [&](std::size_t i) {
     const Vec2 d = points[i] - origin;
-    Eigen::Matrix<double, 5, 1> r;
+    Sums r;
     r << d.x(), d.y(), d.x() * d.x(), d.x() * d.y(), d.y() * d.y();
-    prefix[i + 1] = prefix[i] + r;
-  }
-  auto scatter = [&](std::size_t begin, std::size_t end) {
-    const Eigen::Matrix<double, 5, 1> s = prefix[end] - prefix[begin];
-    const double m = static_cast<double>(end - begin);
+    return r;
+  };
+  Sums total = Sums::Zero();
+  for (std::size_t i = 0; i < n; ++i) total += termsOf(i);
+  auto scatter = [](const Sums& s, std::size_t count) {
+    const double m = static_cast<double>(count);
     Eigen::Matrix2d c;
     c << s(2) - s(0) * s(0) / m, s(3) - s(0) * s(1) / m, s(3) - s(0) * s(1) / m,
         s(4) - s(1) * s(1) / m;
     return c;
   };
+  Sums head = termsOf(0) + termsOf(1);
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 2; k + 2 <= n; ++k) {
-    const Eigen::Matrix2d first = scatter(0, k), second = scatter(k, n);
+  for (std::size_t k = 2; k + 2 <= n; head += termsOf(k), ++k) {
+    const Eigen::Matrix2d first = scatter(head, k), second = scatter(total - head, n - k);
     // Rᵀ C R for the quarter turn R swaps the diagonal and negates the off-diagonal.
     const double a = first(1, 1) + second(0, 0), c = first(0, 0) + second(1, 1);
     const double b = -first(0, 1) + second(0, 1);
