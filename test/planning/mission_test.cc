@@ -370,6 +370,24 @@ TEST_F(SmallWorld, EachCollectionCountsOnceWhateverCarriesIt) {
   EXPECT_EQ(mission.status().state, "done");
 }
 
+// A collection far from every marble the mission knows (a marble it never saw, pushed into
+// the robot's way) is logged as such and marks none of them collected: the known one is
+// still chased.
+TEST_F(SmallWorld, ACollectionFarFromEveryKnownMarbleMarksNoneOfThem) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 known(-2.0, -3.0), elsewhere(2.0, 3.0);
+  bool chased = false;
+  const Trace run = drive(mission, world.robot_start, 400, [&](std::int64_t utime, const Pose2D&) {
+    if (utime >= 10 * kTick) mission.onMarbles(utime, {{1, known, true}});
+    if (utime == 12 * kTick) mission.onCollected(elsewhere, 4);
+  });
+  for (const MissionStep& s : run.steps)
+    chased = chased || (s.goal.kind == GoalKind::kMarble && s.goal.target_id == 1);
+  EXPECT_TRUE(anyLine(run.log, "marble collected at (2.00, 3.00) (not one it had seen)"));
+  EXPECT_FALSE(anyLine(run.log, "(marble 1)"));
+  EXPECT_TRUE(chased) << "marble 1 is still to be collected";
+}
+
 TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
   Mission mission(rooms, *planner, MissionConfig{});
   // A false detection inside the outer wall (smallworld spans x -7..7).
