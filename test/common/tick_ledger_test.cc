@@ -48,6 +48,13 @@ TEST(TickLedger, ARestartStartsTheSequenceOverAndARepeatIsNoGap) {
   EXPECT_EQ(ledger.streams().at("SCAN").received, 7);
 }
 
+// A repeat keeps the stride it has learnt: a gap right after it is still a gap.
+TEST(TickLedger, AGapRightAfterARepeatIsCountedAsLost) {
+  TickLedger ledger;
+  for (int k : {0, 1, 2, 2, 5}) ledger.received("SCAN", k);
+  EXPECT_EQ(ledger.skipped(), 2);  // 3, 4
+}
+
 TEST(TickLedger, AnAnswerToAnOlderTickThanTheNewestInputIsLate) {
   TickLedger ledger;
   ledger.received("SCAN", 0);
