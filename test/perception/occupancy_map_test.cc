@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 
 #include "synthetic.h"
@@ -127,6 +128,24 @@ TEST(OccupancyMap, ARobotFarOutsideTouchesNothing) {
   }
   for (int r = 0; r < map.height(); ++r)
     for (int c = 0; c < map.width(); ++c) ASSERT_FALSE(map.known(c, r)) << c << " " << r;
+}
+
+// A beam from very far outside (a garbage pose 1e9 m west and a scan whose range_max lets
+// the beam reach the map) is cut to the map before its cells are walked: it clears the row
+// it crosses, and no coordinate past an int is walked.
+TEST(OccupancyMap, ABeamFromVeryFarOutsideIsCutToTheMapFirst) {
+  OccupancyMap map(smallGrid());  // x in [-5, 5)
+  const Pose2D robot{-1e9, 0.05, 0.0};
+  Scan scan = makeScan({}, robot);
+  scan.angle_min = 0.0;
+  scan.range_max = 3e9;
+  scan.ranges.assign({std::numeric_limits<float>::infinity()});
+  map.integrate(scan, robot);
+  int col = 0, row = 0;
+  for (const double x : {-4.95, 0.05, 4.95}) {
+    ASSERT_TRUE(map.cellOf(Vec2(x, 0.05), &col, &row));
+    EXPECT_TRUE(map.known(col, row)) << x;
+  }
 }
 
 // A beam that starts outside the map and enters it clears the cells it crosses inside.
