@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "planning/held_karp.h"
 #include "test/planning/small_maps.h"
@@ -78,6 +79,19 @@ TEST(Oracle, NoLineOfSightThroughTheCornerOfTwoDiagonalWallCells) {
   rows[4][4] = '#';  // x in [4, 5), y in [3, 4)
   EXPECT_FALSE(Oracle(textMap(rows, 1.0), kBareCells).lineOfSight(a, b));
   EXPECT_FALSE(Oracle(textMap(rows, 1.0), kBareCells).lineOfSight(b, a));
+}
+
+// Through a corner both side cells must be free: one wall cell beside the diagonal, on
+// either side, blocks it, in both directions.
+TEST(Oracle, OneWallCellBesideACornerBlocksTheDiagonal) {
+  const Vec2 a(2.5, 2.5), b(5.5, 5.5);
+  for (const auto& [row, col] : {std::pair{3, 3}, std::pair{4, 4}}) {
+    auto rows = boxRows(8, 8);
+    rows[row][col] = '#';
+    const Oracle oracle(textMap(rows, 1.0), kBareCells);
+    EXPECT_FALSE(oracle.lineOfSight(a, b)) << row << " " << col;
+    EXPECT_FALSE(oracle.lineOfSight(b, a)) << row << " " << col;
+  }
 }
 
 // A steep segment leaves its first column only after three rows: the wall cells beside
