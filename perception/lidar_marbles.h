@@ -55,7 +55,7 @@ struct LidarMarbleConfig {
   int faces_context = 2;  // points beyond each end for the corner-with-faces test (0: off)
   double faces_z = 0.0;   // ... two lines explaining window + context below this χ² quantile
                           // (z-score: 0 = the median) make it a block's corner
-  double faces_z_both_sides = 2.0;  // ... the quantile when the context is on both sides
+  double faces_z_both_sides = 4.0;  // ... the quantile when the context is on both sides
   int short_face_points = 3;  // window end points that, with the 1–2 points beyond them, may
                               // be a wall face cutting the circle (0: off)
   double look_through_base =
