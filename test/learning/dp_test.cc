@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "graphs.h"
 #include "learning/heuristic.h"
@@ -84,6 +87,38 @@ TEST(Heuristic, WithinTwoPercentOfDpOnTheSeedsFourteenRooms) {
   EXPECT_LE(h.rollout.discounted_return, dp.startValue() + 1e-9);
   EXPECT_GE(h.rollout.discounted_return, h.greedy_return);
   EXPECT_LT((dp.startValue() - h.rollout.discounted_return) / dp.startValue(), 0.02);
+}
+
+// A 4 × 4 grid of rooms with drawn probabilities and door-to-door lengths (the raw engine's
+// integers: the same numbers on every standard library).
+ml::RoomGraphSpec drawnGrid(unsigned seed) {
+  std::mt19937 rng(seed);
+  ml::RoomGraphSpec spec;
+  spec.start = 1 + static_cast<int>(rng() % 16);
+  for (int i = 1; i <= 16; ++i) {
+    spec.labels.push_back(i);
+    spec.p.push_back(0.01 * static_cast<double>(1 + rng() % 20));
+  }
+  for (int i = 0; i < 16; ++i) {
+    if (i % 4 < 3) spec.edges.push_back({i + 1, i + 2, 1.0 + static_cast<double>(rng() % 8)});
+    if (i < 12) spec.edges.push_back({i + 1, i + 5, 1.0 + static_cast<double>(rng() % 8)});
+  }
+  return spec;
+}
+
+// `improvements` counts the rounds of moves (2-opt or or-opt) that raised the return: a
+// result above the greedy walk's has at least one, a result equal to it none, on 20 drawn
+// grids.
+TEST(Heuristic, ItsImprovementsAreTheRoundsThatRaisedTheReturn) {
+  int improved = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const ml::HeuristicResult h = ml::solveHeuristic(ml::RoomMdp(drawnGrid(seed)));
+    const bool better = h.rollout.discounted_return > h.greedy_return + 1e-12;
+    EXPECT_EQ(h.improvements > 0, better) << "grid " << seed;
+    EXPECT_GE(h.rollout.discounted_return, h.greedy_return - 1e-12) << "grid " << seed;
+    improved += better;
+  }
+  EXPECT_GT(improved, 0) << "some drawn grid is improved";
 }
 
 // A building beyond the dense solvers: a 5 × 5 grid of rooms. Every room is planned.
