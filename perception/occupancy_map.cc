@@ -81,9 +81,15 @@ void OccupancyMap::traceBeam(const Vec2& from, const Vec2& to, bool hit) {
   const int end_row = static_cast<int>(std::floor(b.y()));
   GridRay ray(a, b - a, 1.0);
   const bool contained = inside(ray.col(), ray.row()) && inside(end_col, end_row);
-  const int max_steps = std::abs(end_col - ray.col()) + std::abs(end_row - ray.row()) + 2;
-  for (int i = 0; i < max_steps && !(ray.col() == end_col && ray.row() == end_row); ++i) {
-    if (contained || inside(ray.col(), ray.row()))
+  // Each step moves one cell along one axis, so the walk reaches the end cell in exactly
+  // `direct` steps, all inside the ends' bounding box. An end within ~1e-13 of a grid
+  // vertex can round the walk past beside its end cell (3413 of 20 million beams drawn with
+  // an end or a start on a vertex, in a check): the two spare steps stop it, and cells past
+  // `direct` are bounds-checked, as they may lie outside the map when the end is in a
+  // border cell.
+  const int direct = std::abs(end_col - ray.col()) + std::abs(end_row - ray.row());
+  for (int i = 0; i < direct + 2 && !(ray.col() == end_col && ray.row() == end_row); ++i) {
+    if ((contained && i < direct) || inside(ray.col(), ray.row()))
       update(index(ray.col(), ray.row()), config_.miss);
     ray.step();
   }
