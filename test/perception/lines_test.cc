@@ -166,6 +166,20 @@ TEST(SplitAndMerge, ASlightBendIsMergedAndTheCornersAroundItStay) {
   EXPECT_EQ(splitAndMerge(points, config).size(), 4u);
 }
 
+// A short wall after a long one: its piece (six points with the corner they share) is too
+// short to lose its ends to the corner rule, wherever it starts in the segment, and is
+// found.
+TEST(SplitAndMerge, AShortWallLateInTheSegmentKeepsItsEndPoints) {
+  std::vector<Vec2> points;
+  for (int i = 0; i < 20; ++i) points.emplace_back(0.1 * i, 0.0);   // 1.9 m along x
+  for (int i = 1; i <= 5; ++i) points.emplace_back(1.9, 0.07 * i);  // 0.35 m along y
+  LineConfig config;
+  config.noise_sigma = 0.005;
+  const auto lines = splitAndMerge(points, config);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NEAR(lines[1].length(), 0.35, 0.01);
+}
+
 TEST(IncrementalLines, TheSeedsRuleOnNoiseFreeData) {
   // θmax = 0.0025 with no noise allowance, as in the seed: exact walls still come out whole.
   LineConfig seed_rule;
