@@ -267,6 +267,26 @@ TEST(CameraMarbles, OverlappingTwinsAreSeparated) {
 
 // The blue test from RGB equals OpenCV's HSV threshold (cvtColor, inRange) but where OpenCV
 // rounds H or S to the window's edge; rows of 250 pixels run the vector part and the tail.
+// blueMaskRow's vector loop (16 pixels at a time) and its scalar tail give the same mask
+// for every RGB colour: which of them handles a pixel never matters.
+TEST(CameraMarbles, TheVectorAndScalarBlueTestsAgree) {
+  const CameraMarbleConfig config;
+  std::vector<std::uint8_t> row(3 * 256), vector_mask(256), scalar_mask(256);
+  long differ = 0;
+  for (int r = 0; r < 256; ++r) {
+    for (int g = 0; g < 256; ++g) {
+      for (int b = 0; b < 256; ++b) {
+        row[3 * b] = std::uint8_t(r), row[3 * b + 1] = std::uint8_t(g),
+                row[3 * b + 2] = std::uint8_t(b);
+      }
+      blueMaskRow(config, row.data(), vector_mask.data(), 256);  // 16 vector steps
+      for (int b = 0; b < 256; ++b) blueMaskRow(config, row.data() + 3 * b, &scalar_mask[b], 1);
+      differ += vector_mask != scalar_mask;
+    }
+  }
+  EXPECT_EQ(differ, 0) << "rows of 256 colours that differ";
+}
+
 TEST(CameraMarbles, BlueTestIsOpenCvsHsvWindow) {
   const CameraMarbleConfig config;
   // Every colour on a grid of step 5, in rows of 250 pixels.
