@@ -243,6 +243,17 @@ TEST_F(WorldLayoutFile, DoorwayThatDoesNotFitOnTheWall) {
   testing::expectInputError(layoutError(file), file, "doorways[0].at", "does not fit on the wall");
 }
 
+// An opening flush with the rooms' floor at either end of the wall fits: the wall's end
+// cells are the first ones it may take (y 0.2..2.8 m between the outer walls).
+TEST_F(WorldLayoutFile, DoorwayFlushWithEitherEndOfTheWallFits) {
+  for (const char* at : {"0.7", "2.3"}) {
+    const auto file =
+        writeText("w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 2], at: " + at +
+                                       ", width: 1.0 }\n");
+    EXPECT_NO_THROW(parseWorldLayout(file)) << "at " << at;
+  }
+}
+
 TEST_F(WorldLayoutFile, DoorwayWithNonPositiveWidth) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 2], at: 1.5, width: 0 }\n");
