@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -73,6 +75,29 @@ TEST(WallBoxesTest, BoxesSitOnTheirCells) {
   const Vec2 centre = grid.pixelCentre({0, 0});
   EXPECT_DOUBLE_EQ(centre.x(), box.cx);
   EXPECT_DOUBLE_EQ(centre.y(), box.cy);
+}
+
+bool inBox(const WallBox& b, const Vec2& p) {
+  return std::abs(p.x() - b.cx) < 0.5 * b.sx && std::abs(p.y() - b.cy) < 0.5 * b.sy;
+}
+
+// The four border boxes close the map all round, corners included: every point of a band
+// `thickness` wide outside the map lies in one of them, and no point inside it does.
+TEST(WallBoxesTest, BorderBoxesCloseTheMapAllRound) {
+  const GridMap grid(4, 3, 0.5, Vec2{1.0, 2.0}, std::vector<Cell>(12, Cell::kFree));
+  const double t = 0.8;
+  const auto boxes = borderBoxes(grid, t);
+  ASSERT_EQ(boxes.size(), 4u);
+  auto covered = [&](const Vec2& p) {
+    return std::any_of(boxes.begin(), boxes.end(), [&](const WallBox& b) { return inBox(b, p); });
+  };
+  const double x0 = 1.0, y0 = 2.0, x1 = 3.0, y1 = 3.5;  // the map, 2 m x 1.5 m
+  for (double x = x0 - t + 0.05; x < x1 + t; x += 0.1) {
+    for (double y = y0 - t + 0.05; y < y1 + t; y += 0.1) {
+      const bool inside = x > x0 && x < x1 && y > y0 && y < y1;
+      EXPECT_EQ(covered({x, y}), !inside) << x << " " << y;
+    }
+  }
 }
 
 TEST(WallBoxesTest, ReferenceBigworldMergesIntoFewBoxes) {
