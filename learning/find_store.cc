@@ -125,6 +125,8 @@ FindStore FindStore::load(const std::string& path) {
     j = nlohmann::json::parse(text.str());
   } catch (const nlohmann::json::parse_error& e) {
     corrupt(path, "", "not JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception&) {  // out_of_range 406: a number beyond a double
+    corrupt(path, "", "not JSON (a number out of range)");
   }
   if (!j.is_object()) corrupt(path, "", "not a JSON object");
   if (!j.contains("version") || j["version"] != 1) corrupt(path, "version", "not 1");

@@ -144,6 +144,8 @@ RoomGraphSpec readRoomGraph(const std::string& path) {
     json = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path, "", std::string("not JSON (byte ") + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception&) {  // out_of_range 406: a number beyond a double
+    throw InputError(path, "", "not JSON (a number out of range)");
   }
   return parseRoomGraph(json, path);
 }

@@ -118,6 +118,9 @@ TEST(FindStore, CorruptStoreIsRefusedNamingTheFieldAndKept) {
   // Truncated JSON (a crash of some other writer) and wrong shapes.
   std::ofstream(path, std::ios::trunc) << R"({"version": 1, "worlds": {"w": {"ru)";
   EXPECT_EQ(errorLoading(path).rfind(path + ": not JSON", 0), 0u);
+  // A number beyond a double (found by fuzz.learner_store): the parser's out_of_range.
+  std::ofstream(path, std::ios::trunc) << "333333311E3333333311";
+  EXPECT_EQ(errorLoading(path).rfind(path + ": not JSON (a number out of range)", 0), 0u);
   std::ofstream(path, std::ios::trunc) << R"({"version": 2, "worlds": {}})";
   EXPECT_EQ(errorLoading(path).rfind(path + ": version: not 1", 0), 0u);
   std::ofstream(path, std::ios::trunc)

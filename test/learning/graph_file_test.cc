@@ -90,12 +90,15 @@ TEST(GraphFile, BadInputNamesTheFileAndField) {
 
 TEST(GraphFile, NotJson) {
   const std::string path = ::testing::TempDir() + "/not_json.json";
-  std::ofstream(path) << "{\"start\": 3, ";
-  try {
-    ml::readRoomGraph(path);
-    FAIL() << "no error";
-  } catch (const marblebot::InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path + ": not JSON", 0), 0u) << e.what();
+  // Truncated; and a number beyond a double (the parser's out_of_range, not a parse_error).
+  for (const char* text : {"{\"start\": 3, ", "{\"start\": 1E3333333311}"}) {
+    std::ofstream(path, std::ios::trunc) << text;
+    try {
+      ml::readRoomGraph(path);
+      FAIL() << "no error for " << text;
+    } catch (const marblebot::InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": not JSON", 0), 0u) << e.what();
+    }
   }
 }
 
