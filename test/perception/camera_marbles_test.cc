@@ -265,8 +265,6 @@ TEST(CameraMarbles, OverlappingTwinsAreSeparated) {
   EXPECT_NEAR(found[1].distance, d + 0.6, 0.05 * (d + 0.6));
 }
 
-// The blue test from RGB equals OpenCV's HSV threshold (cvtColor, inRange) but where OpenCV
-// rounds H or S to the window's edge; rows of 250 pixels run the vector part and the tail.
 // blueMaskRow's vector loop (16 pixels at a time) and its scalar tail give the same mask
 // for every RGB colour: which of them handles a pixel never matters.
 TEST(CameraMarbles, TheVectorAndScalarBlueTestsAgree) {
@@ -287,6 +285,8 @@ TEST(CameraMarbles, TheVectorAndScalarBlueTestsAgree) {
   EXPECT_EQ(differ, 0) << "rows of 256 colours that differ";
 }
 
+// The blue test from RGB equals OpenCV's HSV threshold (cvtColor, inRange) but where OpenCV
+// rounds H or S to the window's edge; rows of 250 pixels run the vector part and the tail.
 TEST(CameraMarbles, BlueTestIsOpenCvsHsvWindow) {
   const CameraMarbleConfig config;
   // Every colour on a grid of step 5, in rows of 250 pixels.

@@ -91,7 +91,8 @@ TEST(WallBoxesTest, BorderBoxesCloseTheMapAllRound) {
   auto covered = [&](const Vec2& p) {
     return std::any_of(boxes.begin(), boxes.end(), [&](const WallBox& b) { return inBox(b, p); });
   };
-  const double x0 = 1.0, y0 = 2.0, x1 = 3.0, y1 = 3.5;  // the map, 2 m x 1.5 m
+  const double x0 = grid.origin().x(), y0 = grid.origin().y();  // the map, 2 m x 1.5 m
+  const double x1 = x0 + grid.widthMetres(), y1 = y0 + grid.heightMetres();
   for (double x = x0 - t + 0.05; x < x1 + t; x += 0.1) {
     for (double y = y0 - t + 0.05; y < y1 + t; y += 0.1) {
       const bool inside = x > x0 && x < x1 && y > y0 && y < y1;
