@@ -20,6 +20,11 @@ using Ray = Eigen::Vector3d;
 // the least-squares refinement that follows evens out.
 constexpr std::size_t kScoreRays = 96;
 constexpr std::size_t kRescored = 4;
+// The floor-constrained refinement of a hypothesis is kept when it holds at least this share
+// of the hypothesis's inliers: a model with one parameter fewer fits the pixel staircase a
+// little worse than a free cone does (on the tuning seeds the free cone kept on a loss of one
+// inlier was off by 9 % in range where the floor fit was off by 2 %).
+constexpr double kFloorFitKeeps = 0.8;
 Ray pixelRay(const CameraFrame& f, double u, double v) {
   // Pixel (u, v) is centred at (u, v) in the coordinates of the principal point (the
   // simulator's renderer and OpenCV's convention).
@@ -49,18 +54,75 @@ std::optional<ConeFit> coneThrough(const Ray& a, const Ray& b, const Ray& c) {
   return coneFromPlane((bc + c.cross(a) + a.cross(b)) / det);
 }
 
-// Blue fraction of the projected disc inside the image, sampled on a coarse grid.
-double coverage(const cv::Mat& mask, double u, double v, double radius) {
-  const double step = std::max(1.0, radius / 8.0);
+// Where a ray meets the image plane, in pixels; false for a ray not in front of the camera.
+bool pixelOf(const CameraFrame& f, const Ray& d, cv::Point2d* p) {
+  if (!(d.x() > 1e-9)) return false;
+  *p = cv::Point2d(f.cx - f.fx * d.y() / d.x(), f.cy - f.fy * d.z() / d.x());
+  return true;
+}
+
+bool insideImage(const CameraFrame& f, const cv::Point2d& p) {
+  return p.x > 0 && p.y > 0 && p.x < f.width - 1 && p.y < f.height - 1;
+}
+
+// The cone's outline as the image shows it, sampled ray by ray (an off-axis marble is an
+// ellipse, and one near the image's side is much wider than fx·tan β / axis_x suggests):
+// its length inside the image and the box of its footprint there.
+struct OutlineInImage {
+  double length = 0.0;  // px
+  cv::Rect box;         // within the image; empty when the cone misses it
+};
+
+OutlineInImage outlineInImage(const CameraFrame& f, const Ray& axis, double beta) {
+  constexpr int kSamples = 72;
+  const Ray e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  OutlineInImage out;
+  double u0 = f.width, v0 = f.height, u1 = -1.0, v1 = -1.0;
+  cv::Point2d previous;
+  bool previous_inside = false, first_inside = false;
+  cv::Point2d first;
+  for (int k = 0; k < kSamples; ++k) {
+    const double psi = 2.0 * M_PI * k / kSamples;
+    const Ray d =
+        std::cos(beta) * axis + std::sin(beta) * (std::cos(psi) * e1 + std::sin(psi) * e2);
+    cv::Point2d p;
+    const bool seen = pixelOf(f, d, &p);
+    const bool inside = seen && insideImage(f, p);
+    if (seen) {
+      u0 = std::min(u0, p.x), v0 = std::min(v0, p.y);
+      u1 = std::max(u1, p.x), v1 = std::max(v1, p.y);
+    }
+    if (inside && previous_inside) out.length += cv::norm(p - previous);
+    if (k == 0) first = p, first_inside = inside;
+    previous = p, previous_inside = inside;
+  }
+  if (previous_inside && first_inside) out.length += cv::norm(first - previous);
+  const cv::Rect image(0, 0, f.width, f.height);
+  if (u1 >= u0 && v1 >= v0) {
+    out.box = cv::Rect(cv::Point(static_cast<int>(std::floor(std::max(u0, -1.0))),
+                                 static_cast<int>(std::floor(std::max(v0, -1.0)))),
+                       cv::Point(static_cast<int>(std::ceil(std::min(u1, 1.0 * f.width))) + 1,
+                                 static_cast<int>(std::ceil(std::min(v1, 1.0 * f.height))) + 1)) &
+              image;
+  }
+  return out;
+}
+
+// Blue fraction of the pixels inside the cone (in the image), on a grid of at most 16 × 16
+// over the footprint's box (a step per axis: a sliver at the image's side is a few pixels
+// wide and as tall as the marble).
+double coverage(const CameraFrame& f, const cv::Mat& mask, const Ray& axis, double beta,
+                const cv::Rect& box) {
+  if (box.empty()) return 0.0;
+  const double step_x = std::max(1.0, box.width / 16.0), step_y = std::max(1.0, box.height / 16.0);
+  const double cos_beta = std::cos(beta);
   int inside = 0, blue = 0;
-  for (double dv = -radius; dv <= radius; dv += step) {
-    for (double du = -radius; du <= radius; du += step) {
-      if (du * du + dv * dv > radius * radius) continue;
-      const int x = static_cast<int>(std::lround(u + du));
-      const int y = static_cast<int>(std::lround(v + dv));
-      if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows) continue;
+  for (double y = box.y; y < box.y + box.height; y += step_y) {
+    for (double x = box.x; x < box.x + box.width; x += step_x) {
+      const int px = static_cast<int>(x), py = static_cast<int>(y);
+      if (pixelRay(f, px, py).dot(axis) < cos_beta) continue;
       ++inside;
-      blue += mask.at<std::uint8_t>(y, x) != 0;
+      blue += mask.at<std::uint8_t>(py, px) != 0;
     }
   }
   return inside > 0 ? static_cast<double>(blue) / inside : 0.0;
@@ -281,6 +343,22 @@ bool CameraMarbleDetector::bestHypothesis(Cone* best) {
   return best_count >= static_cast<std::size_t>(std::max(config_.min_inliers, 1));
 }
 
+// A nearer marble in front of an accepted one hides the part of its outline inside its own
+// outline; when that holds more than a fifth of the accepted outline's inliers, which were
+// seen, the nearer one is not there (it is a fit to what the accepted one left of the
+// blob's contour).
+bool CameraMarbleDetector::hidesAnAcceptedOutline(const Cone& cone) const {
+  constexpr double kHiddenShare = 0.2;
+  const double inner = std::cos(std::max(0.0, cone.beta - tolerance_));
+  for (const AcceptedOutline& a : blob_accepted_) {
+    if (!(cone.beta > a.cone.beta)) continue;  // not nearer
+    std::size_t hidden = 0;
+    for (std::uint32_t i : a.inliers) hidden += rays_[i].dot(cone.axis) > inner;
+    if (hidden > kHiddenShare * a.inliers.size()) return true;
+  }
+  return false;
+}
+
 void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<cv::Point>& contour,
                                    const Pose2D& robot, std::vector<CameraMarble>* marbles) {
   rays_.clear();
@@ -290,7 +368,9 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
   }
   const bool touches_border = rays_.size() < contour.size();
   used_.assign(rays_.size(), 0);
+  blob_accepted_.clear();
   const double rise = config_.sphere_radius - frame.mount_height;  // centre above the camera
+  floor_ = FloorSphere{config_.sphere_radius, rise};
   for (int found = 0; found < config_.max_per_blob; ++found) {
     active_.clear();
     for (std::uint32_t i = 0; i < rays_.size(); ++i) {
@@ -300,18 +380,15 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
     if (active_.size() < 3 || !bestHypothesis(&best)) break;
     // Refine on the inliers twice (the inlier set settles quickly).
     collectInliers(best, &inliers_);
+    Eigen::Vector3d floor_centre =
+        (config_.sphere_radius / std::sin(best.beta + offset_)) * best.axis;
     for (int round = 0; round < 2; ++round) {
-      Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-      Ray b = Ray::Zero();
-      for (std::uint32_t i : inliers_) {
-        a += rays_[i] * rays_[i].transpose();
-        b += rays_[i];
-      }
-      const auto refined = coneFromPlane(a.ldlt().solve(b));
-      if (!refined) break;
-      const Cone cone{refined->axis, refined->beta};
+      if (!refineFloorSphere(floor_, rays_, inliers_, offset_, &floor_centre)) break;
+      const Cone cone{floor_centre.normalized(),
+                      floorSphereHalfAngle(floor_, floor_centre, offset_)};
       collectInliers(cone, &refined_inliers_);
-      if (refined_inliers_.size() < inliers_.size()) break;
+      const double keeps = round == 0 ? kFloorFitKeeps : 1.0;
+      if (static_cast<double>(refined_inliers_.size()) < keeps * inliers_.size()) break;
       best = cone;
       std::swap(inliers_, refined_inliers_);
     }
@@ -323,24 +400,23 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
     double u = 0, v = 0, radius_px = 0;
     projectCone(frame, best.axis, beta, &u, &v, &radius_px);
     // Support is judged against the part of the outline inside the image.
-    int inside = 0;
-    for (int k = 0; k < 72; ++k) {
-      const double x = u + radius_px * std::cos(k * M_PI / 36),
-                   y = v + radius_px * std::sin(k * M_PI / 36);
-      inside += x > 0 && y > 0 && x < frame.width - 1 && y < frame.height - 1;
-    }
-    const double expected_outline = 2.0 * M_PI * radius_px * 0.9 * inside / 72.0;
+    const OutlineInImage outline = outlineInImage(frame, best.axis, beta);
+    const double expected_outline = 0.9 * outline.length;
     const bool supported =
         static_cast<double>(inliers_.size()) >= config_.min_support * expected_outline;
     const bool on_floor = std::abs(centre.z() - rise) <= config_.height_tolerance + 0.04 * distance;
+    // A second sphere within an accepted one, or a nearer one that would hide an accepted
+    // one's outline, is the outline of no marble.
     const bool duplicate =
         std::any_of(accepted_centres_.begin(), accepted_centres_.end(),
-                    [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; });
+                    [&](const auto& c) { return (c - centre).norm() < config_.sphere_radius; }) ||
+        hidesAnAcceptedOutline(Cone{best.axis, beta});
     if (!supported || !on_floor || duplicate || distance > config_.max_distance ||
-        coverage(mask_, u, v, radius_px) < config_.min_coverage) {
+        coverage(frame, mask_, best.axis, beta, outline.box) < config_.min_coverage) {
       continue;  // its inliers stay used: they cannot seed a better cone
     }
     accepted_centres_.push_back(centre);
+    blob_accepted_.push_back({Cone{best.axis, beta}, inliers_});
     CameraMarble m;
     m.robot = Vec2(frame.mount_x + centre.x(), centre.y());
     m.world = toParent(robot, m.robot);

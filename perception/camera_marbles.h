@@ -3,15 +3,20 @@
 // a sphere seen by a pinhole camera is a cone of rays around the direction of its centre,
 // so the contour pixels are turned into unit rays and cones are fitted to them: three rays
 // fix a cone (a plane n·d = cos β), hypotheses from contour triples are scored by inliers,
-// the best is refined by least squares, its inliers removed, and the search repeats on the
-// rest of the contour, so two overlapping marbles give two cones. Contour pixels on the
+// the best is refined by least squares as the outline of a sphere resting on the floor (two
+// parameters, perception/floor_sphere.h: a short arc fixes it, where a free cone's range
+// can be off by metres), its inliers removed, and the search repeats on the rest of the
+// contour, so two overlapping marbles give two cones. Contour pixels on the
 // image border are left out (they are the border, not the marble), and points on straight
 // occluding edges (a wall in front) are outliers to every cone. Off-axis marbles project
 // to ellipses; the cone model is exact for them, a circle fit in pixels is not.
 //
-// Range from the cone's half-angle β and the known radius: D = R / sin β. The centre's
-// height above the camera must agree with a sphere resting on the floor, which rejects
-// spurious fits.
+// Range from the cone's half-angle β and the known radius: D = R / sin β. A cone is a marble
+// when its inliers are enough of its outline inside the image and the blue covers enough of
+// its footprint there (both measured on the cone itself, ray by ray: an off-axis marble at
+// the image's side is an ellipse far wider than a circle of radius fx·tan β), and when it
+// hides no marble already accepted. A hypothesis the floor fit does not take keeps its free
+// cone, whose centre must then agree with a sphere on the floor.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +25,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "perception/floor_sphere.h"
 
 namespace marblebot::perception {
 
@@ -44,11 +50,15 @@ struct CameraMarbleConfig {
   double edge_offset_px = 0.5;  // contour pixels lie inside the true edge by about this
   int min_inliers = 8;
   double min_support = 0.18;  // inliers / expected outline pixels
-  double min_coverage = 0.1;  // blue fraction of the fitted disc in the image (walls may hide most)
+  double min_coverage =
+      0.1;  // blue fraction of the cone's footprint in the image (walls may hide most)
   double height_tolerance = 0.06;  // m, + 4 % of the distance
   // m: with the outline known to about half a pixel, the range error is about
-  // distance / (2 fx R / distance) ≈ distance / 277 of it at fx = 277 px: 5 % at 14 m.
-  double max_distance = 12.0;
+  // distance / (2 fx R / distance) ≈ distance / 277 of it at fx = 277 px: 5 % at 14 m for a
+  // whole outline. A partial one (a marble cut by a wall or the image's side) far off is
+  // measured much worse: on the tuning seeds 4 of 11 false detections lay at 11–12 m, and
+  // 10 m lost overlapping far pairs (docs/benchmarks.md, "Camera, floor-constrained fit").
+  double max_distance = 11.0;
   int max_per_blob = 6;
 };
 
@@ -97,8 +107,10 @@ class CameraMarbleDetector {
   bool bestHypothesis(Cone* best);
   std::size_t countInliers(const Cone& cone, const std::vector<std::uint32_t>& among) const;
   void collectInliers(const Cone& cone, std::vector<std::uint32_t>* in) const;
+  bool hidesAnAcceptedOutline(const Cone& cone) const;
 
   CameraMarbleConfig config_;
+  FloorSphere floor_;  // the marble's outline model for the frame being processed
   double tolerance_ = 0.0, offset_ = 0.0;  // rad, for the frame being processed
   // Reused buffers.
   cv::Mat coarse_;               // blue mask of every second pixel of every second row
@@ -111,6 +123,11 @@ class CameraMarbleDetector {
   std::vector<std::uint32_t> inliers_, refined_inliers_;  // of the cone being refined
   std::vector<char> used_;
   std::vector<ContourTriple> triples_;
+  struct AcceptedOutline {
+    Cone cone;
+    std::vector<std::uint32_t> inliers;
+  };
+  std::vector<AcceptedOutline> blob_accepted_;  // the blob's marbles so far, with their rays
   std::vector<Eigen::Vector3d> accepted_centres_;
 };
 

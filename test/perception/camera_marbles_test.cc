@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "synthetic.h"
 
@@ -221,6 +224,63 @@ TEST(CameraMarbles, MostlyHiddenByAWallKeepsItsCentreAndRadius) {
     EXPECT_NEAR(found[0].v, c[1], 1.5) << visible;
     EXPECT_NEAR(found[0].radius_px, c[2], 1.0) << visible;
   }
+}
+
+// A marble beyond the side of the field of view, of which the image shows a sliver 5–8 px
+// wide: off axis the outline is an ellipse far wider than the
+// circle fx·tan β / axis_x, so support and coverage are measured on the cone itself. A
+// circle there put the disc outside the image (no outline expected, no blue covered) and
+// lost every such marble.
+TEST(CameraMarbles, ASliverOfAMarbleBeyondTheSideIsFound) {
+  const double half_fov = 1.047 / 2;
+  const double fx = SyntheticImage().fx;
+  for (const auto& [distance, sliver_px] :
+       {std::pair{1.8, 8.0}, {2.2, 6.0}, {3.0, 6.0}, {4.5, 5.0}}) {
+    for (double side : {1.0, -1.0}) {
+      // The marble's outer edge `sliver_px` inside the image's side.
+      const double bearing = side * (half_fov + std::asin(0.5 / distance) - sliver_px / fx);
+      SyntheticImage image;
+      image.drawMarble(distance, bearing);
+      CameraMarbleDetector detector;
+      const auto found = detector.detect(image.frame(), Pose2D{});
+      ASSERT_EQ(found.size(), 1u) << distance << " " << bearing;
+      EXPECT_TRUE(found[0].touches_border);
+      EXPECT_NEAR(distanceOf(found[0]), distance, 0.03 * distance) << bearing;
+      const double horizontal = std::sqrt(distance * distance - 0.15 * 0.15);
+      const Vec2 truth(0.2 + horizontal * std::cos(bearing), horizontal * std::sin(bearing));
+      EXPECT_LT((found[0].robot - truth).norm(), 0.1) << distance << " " << bearing;
+    }
+  }
+}
+
+// Frames the simulator rendered (bigworld, tuning seeds; test/perception/data), where what a
+// marble's cone left of its blob's contour was fitted by a second, nearer cone: one that
+// would hide the first marble's outline, which was seen. The true marbles are at 5.871 m
+// (and one at 17 m, beyond the camera's range) and at 5.410 m and about 3.5 m.
+cv::Mat renderedFrame(const std::string& name) {
+  cv::Mat bgr = cv::imread(std::string(test_paths::kSourceDir) + "/test/perception/data/" + name);
+  cv::Mat rgb;
+  if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+TEST(CameraMarbles, NoNearerConeOverAMarbleItWouldHide) {
+  SyntheticImage image;
+  image.rgb = renderedFrame("marble_before_a_far_one.png");
+  ASSERT_FALSE(image.rgb.empty());
+  CameraMarbleDetector detector;
+  auto found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].distance, 5.871, 0.05 * 5.871);
+
+  image.rgb = renderedFrame("marble_at_the_side_before_a_wall.png");
+  ASSERT_FALSE(image.rgb.empty());
+  found = detector.detect(image.frame(), Pose2D{});
+  ASSERT_EQ(found.size(), 2u);
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  EXPECT_NEAR(found[0].distance, 3.5, 0.1 * 3.5);
+  EXPECT_NEAR(found[1].distance, 5.410, 0.05 * 5.410);
 }
 
 // A far marble behind a near one, of which only a crescent shows: once the near cone has
