@@ -115,12 +115,15 @@ double coverage(const CameraFrame& f, const cv::Mat& mask, const Ray& axis, doub
                 const cv::Rect& box) {
   if (box.empty()) return 0.0;
   const double step_x = std::max(1.0, box.width / 16.0), step_y = std::max(1.0, box.height / 16.0);
-  const double cos_beta = std::cos(beta);
+  const double cos2_beta = std::cos(beta) * std::cos(beta);
   int inside = 0, blue = 0;
   for (double y = box.y; y < box.y + box.height; y += step_y) {
     for (double x = box.x; x < box.x + box.width; x += step_x) {
       const int px = static_cast<int>(x), py = static_cast<int>(y);
-      if (pixelRay(f, px, py).dot(axis) < cos_beta) continue;
+      // Inside the cone: d·axis ≥ |d| cos β, for the pixel's ray d unnormalised.
+      const Ray d(1.0, -(px - f.cx) / f.fx, -(py - f.cy) / f.fy);
+      const double along = d.dot(axis);
+      if (along <= 0.0 || along * along < cos2_beta * d.squaredNorm()) continue;
       ++inside;
       blue += mask.at<std::uint8_t>(py, px) != 0;
     }

@@ -14,29 +14,33 @@ double floorSphereHalfAngle(const FloorSphere& sphere, const Vector3d& centre, d
 
 namespace {
 
-// The sum of squared angle residuals, and (when jtj is given) the normal equations of its
-// Gauss–Newton step in (x, y). Infinite where the model does not hold.
+// The sum of squared residuals, and (when jtj is given) the normal equations of its
+// Gauss–Newton step in (x, y). A ray's residual is its angle θ to the axis less the outline's
+// half-angle φ, to first order and without an acos: (cos φ − cos θ) / sin φ (the rays that
+// count lie within a pixel or two of the outline). Infinite where the model does not hold.
 double floorSphereCost(const FloorSphere& sphere, std::span<const Vector3d> rays,
                        std::span<const std::uint32_t> use, double offset, const Vector3d& c,
                        Eigen::Matrix2d* jtj = nullptr, Eigen::Vector2d* jtr = nullptr) {
   const double r = sphere.radius, n = c.norm();
   if (!(n > r) || !(c.x() > 0.0)) return std::numeric_limits<double>::infinity();
   const Vector3d axis = c / n;
-  const double sin_phi = r / n, cos_phi = std::sqrt(1.0 - sin_phi * sin_phi);
-  const double phi = std::asin(sin_phi);
-  // ∂φ/∂C = −R·axis / (n² cos φ); ∂θ/∂C = −(d − cos θ·axis) / (n sin θ).
-  const Vector3d dphi = -(r / (n * n * cos_phi)) * axis;
+  const double sin_true = r / n, cos_true = std::sqrt(1.0 - sin_true * sin_true);
+  const double phi = std::asin(sin_true) - offset;
+  const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);
+  if (!(sin_phi > 0.0)) return std::numeric_limits<double>::infinity();
+  // ∂φ/∂C = −R·axis / (n² cos φ_true); ∂(d·axis)/∂C = (d − (d·axis)·axis) / n.
+  const Vector3d dphi = -(r / (n * n * cos_true)) * axis;
   if (jtj != nullptr) jtj->setZero(), jtr->setZero();
   double cost = 0.0;
   for (std::uint32_t i : use) {
     const Vector3d& d = rays[i];
-    const double cos_theta = std::clamp(d.dot(axis), -1.0, 1.0);
-    const double residual = std::acos(cos_theta) - phi + offset;
+    const double along = d.dot(axis);
+    const double residual = (cos_phi - along) / sin_phi;
     cost += residual * residual;
     if (jtj == nullptr) continue;
-    const double sin_theta = std::sqrt(1.0 - cos_theta * cos_theta);
-    if (sin_theta < 1e-12) continue;  // a ray on the axis: no gradient
-    const Vector3d g = -(d - cos_theta * axis) / (n * sin_theta) - dphi;
+    // r = cot φ − along / sin φ: ∂r/∂φ = −(1 − along·cos φ) / sin² φ.
+    const Vector3d g = -((1.0 - along * cos_phi) / (sin_phi * sin_phi)) * dphi -
+                       (d - along * axis) / (n * sin_phi);
     const Eigen::Vector2d j(g.x(), g.y());
     *jtj += j * j.transpose();
     *jtr += j * residual;

@@ -26,7 +26,8 @@ double floorSphereHalfAngle(const FloorSphere& sphere, const Eigen::Vector3d& ce
                             double offset);
 
 // Gauss–Newton on the centre's (x, y), from `centre`, on the angle residuals
-// ∠(ray, axis) − (asin(R/|C|) − offset) of rays[i] for i in `use`. False (centre unchanged)
+// ∠(ray, axis) − (asin(R/|C|) − offset) of rays[i] for i in `use` (to first order in the
+// residual, which is a pixel or two for the rays of an outline). False (centre unchanged)
 // when the problem is degenerate or the fit leaves the region where the model holds (the
 // camera inside the sphere, the centre behind the camera).
 bool refineFloorSphere(const FloorSphere& sphere, std::span<const Eigen::Vector3d> rays,
