@@ -97,13 +97,12 @@ OutlineInImage outlineInImage(const CameraFrame& f, const Ray& axis, double beta
     previous = p, previous_inside = inside;
   }
   if (previous_inside && first_inside) out.length += cv::norm(first - previous);
-  const cv::Rect image(0, 0, f.width, f.height);
   if (u1 >= u0 && v1 >= v0) {
-    out.box = cv::Rect(cv::Point(static_cast<int>(std::floor(std::max(u0, -1.0))),
-                                 static_cast<int>(std::floor(std::max(v0, -1.0)))),
-                       cv::Point(static_cast<int>(std::ceil(std::min(u1, 1.0 * f.width))) + 1,
-                                 static_cast<int>(std::ceil(std::min(v1, 1.0 * f.height))) + 1)) &
-              image;
+    // Clamped to the image before the cast: a cone far off it projects to any size.
+    auto column = [&](double u) { return static_cast<int>(std::clamp(u, 0.0, 1.0 * f.width)); };
+    auto row = [&](double v) { return static_cast<int>(std::clamp(v, 0.0, 1.0 * f.height)); };
+    out.box = cv::Rect(cv::Point(column(std::floor(u0)), row(std::floor(v0))),
+                       cv::Point(column(std::ceil(u1) + 1.0), row(std::ceil(v1) + 1.0)));
   }
   return out;
 }
