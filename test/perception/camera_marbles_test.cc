@@ -8,6 +8,7 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "synthetic.h"
@@ -25,6 +26,23 @@ TEST(CameraMarbles, NothingBlueNothingFound) {
   cv::rectangle(image.rgb, cv::Rect(50, 50, 100, 60), cv::Scalar(200, 30, 30), cv::FILLED);
   CameraMarbleDetector detector;
   EXPECT_TRUE(detector.detect(image.frame(), Pose2D{}).empty());
+}
+
+// The hue window must lie within 90..150 (where blue is the largest channel, the blue test's
+// premise); a window of one hue is a window: the renderer's flat marble blue (0, 0, 204) is
+// hue 120 exactly.
+TEST(CameraMarbles, TheHueWindowIsCheckedAndMayBeOneHue) {
+  for (const auto& [lo, hi] : {std::pair{89, 140}, {100, 151}, {130, 120}}) {
+    CameraMarbleConfig c;
+    c.hue_min = lo, c.hue_max = hi;
+    EXPECT_THROW(CameraMarbleDetector{c}, std::invalid_argument) << lo << ".." << hi;
+  }
+  CameraMarbleConfig one;
+  one.hue_min = one.hue_max = 120;
+  CameraMarbleDetector detector(one);
+  SyntheticImage image;
+  image.drawMarble(3.0, 0.0);
+  EXPECT_EQ(detector.detect(image.frame(), Pose2D{}).size(), 1u);
 }
 
 TEST(CameraMarbles, SingleMarbleRangeAndBearing) {

@@ -54,5 +54,12 @@ TEST(CornerFit, TooFewPointsToTell) {
   EXPECT_EQ(rightCornerSse(std::span<const Vec2>(four).first(3)), 0.0);
 }
 
+// Five points are the fewest two lines do not fit exactly: five on an arc leave a residual.
+TEST(CornerFit, FivePointsOnAnArcAreNoTwoLines) {
+  std::vector<Vec2> five;
+  for (int i = 0; i < 5; ++i) five.emplace_back(std::cos(0.3 * i), std::sin(0.3 * i));
+  EXPECT_GT(twoLineSse(five), 1e-6);
+}
+
 }  // namespace
 }  // namespace marblebot::perception
