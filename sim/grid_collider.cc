@@ -66,9 +66,9 @@ double squaredDistance(const dContactGeom& a, const dContactGeom& b) {
   return s;
 }
 
-// At most n of the contacts, spread out: the deepest first, then each time the one
-// farthest from those already taken (ties to the earlier one, so runs repeat exactly).
-void keepSpread(std::vector<dContactGeom>& found, std::size_t n) {
+}  // namespace
+
+void keepSpreadContacts(std::vector<dContactGeom>& found, std::size_t n) {
   if (found.size() <= n) return;
   std::size_t deepest = 0;
   for (std::size_t i = 1; i < found.size(); ++i) {
@@ -87,8 +87,6 @@ void keepSpread(std::vector<dContactGeom>& found, std::size_t n) {
   }
   found.resize(n);
 }
-
-}  // namespace
 
 GridCollider::GridCollider(const GridMap& grid, double wall_height, dSpaceID space)
     : width_(grid.width()),
@@ -174,7 +172,7 @@ int GridCollider::collide(dGeomID grid, dGeomID other, int flags, dContactGeom* 
       found_.push_back(local[i]);
     }
   }
-  keepSpread(found_, static_cast<std::size_t>(max_contacts));
+  keepSpreadContacts(found_, static_cast<std::size_t>(max_contacts));
   for (std::size_t i = 0; i < found_.size(); ++i)
     at(contacts, static_cast<int>(i), skip) = found_[i];
   return static_cast<int>(found_.size());

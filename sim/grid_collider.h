@@ -21,6 +21,11 @@
 
 namespace marblebot::sim {
 
+// At most n of the contacts, spread out: the deepest first, then each time the one farthest
+// from those already taken; ties go to the earlier one, so runs repeat exactly and the
+// order of the grid's rectangles decides.
+void keepSpreadContacts(std::vector<dContactGeom>& found, std::size_t n);
+
 class GridCollider {
  public:
   // Creates the grid geom in `space` (the grid is copied as a bitmap).

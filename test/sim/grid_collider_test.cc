@@ -21,6 +21,33 @@ namespace {
 constexpr double kRes = 0.05;
 constexpr int kSize = 300;  // px: 15 m square, origin at its centre
 
+dContactGeom contactAt(double x, double y, double depth) {
+  dContactGeom c{};
+  c.pos[0] = x, c.pos[1] = y, c.depth = depth;
+  return c;
+}
+
+// The deepest contact first (the earlier of two equally deep), then the farthest from
+// those taken (the earlier of two equally far).
+TEST(KeepSpreadContacts, DeepestFirstThenFarthestTiesToTheEarlier) {
+  std::vector<dContactGeom> found{contactAt(0, 0, 0.01), contactAt(1, 0, 0.03),
+                                  contactAt(1.1, 0, 0.02), contactAt(2, 0, 0.03),
+                                  contactAt(0, 1, 0.01)};
+  keepSpreadContacts(found, 3);
+  ASSERT_EQ(found.size(), 3u);
+  EXPECT_EQ(found[0].pos[0], 1.0);  // depth 0.03 at x = 1, not the later one at x = 2
+  // Farthest from (1, 0): (0, 1) at √2; then from both, (2, 0) and (0, 0) tie at 1 and
+  // the earlier in the list, (2, 0), is taken.
+  EXPECT_EQ(found[1].pos[1], 1.0);
+  EXPECT_EQ(found[2].pos[0], 2.0);
+
+  std::vector<dContactGeom> equal{contactAt(0, 0, 0.02), contactAt(1, 0, 0.02),
+                                  contactAt(-1, 0, 0.02)};
+  keepSpreadContacts(equal, 2);
+  EXPECT_EQ(equal[0].pos[0], 0.0);
+  EXPECT_EQ(equal[1].pos[0], 1.0);  // (1, 0) and (−1, 0) are equally far: the earlier
+}
+
 class GridColliderTest : public marblebot::testing::SimWorldTest {
  protected:
   // A 15 m walled square at 0.05 m/px (walls 2 px) with extra occupied pixels at world
