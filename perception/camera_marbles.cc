@@ -355,8 +355,10 @@ bool CameraMarbleDetector::hidesAnAcceptedOutline(const Cone& cone) const {
   for (const AcceptedOutline& a : blob_accepted_) {
     if (!(cone.beta > a.cone.beta)) continue;  // not nearer
     std::size_t hidden = 0;
-    for (std::uint32_t i : a.inliers) hidden += rays_[i].dot(cone.axis) > inner;
-    if (hidden > kHiddenShare * a.inliers.size()) return true;
+    for (std::size_t k = a.begin; k < a.end; ++k) {
+      hidden += rays_[accepted_inliers_[k]].dot(cone.axis) > inner;
+    }
+    if (hidden > kHiddenShare * static_cast<double>(a.end - a.begin)) return true;
   }
   return false;
 }
@@ -371,6 +373,7 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
   const bool touches_border = rays_.size() < contour.size();
   used_.assign(rays_.size(), 0);
   blob_accepted_.clear();
+  accepted_inliers_.clear();
   const double rise = config_.sphere_radius - frame.mount_height;  // centre above the camera
   floor_ = FloorSphere{config_.sphere_radius, rise};
   for (int found = 0; found < config_.max_per_blob; ++found) {
@@ -418,7 +421,9 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
       continue;  // its inliers stay used: they cannot seed a better cone
     }
     accepted_centres_.push_back(centre);
-    blob_accepted_.push_back({Cone{best.axis, beta}, inliers_});
+    blob_accepted_.push_back({Cone{best.axis, beta}, accepted_inliers_.size(),
+                              accepted_inliers_.size() + inliers_.size()});
+    accepted_inliers_.insert(accepted_inliers_.end(), inliers_.begin(), inliers_.end());
     CameraMarble m;
     m.robot = Vec2(frame.mount_x + centre.x(), centre.y());
     m.world = toParent(robot, m.robot);

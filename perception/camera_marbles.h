@@ -125,9 +125,10 @@ class CameraMarbleDetector {
   std::vector<ContourTriple> triples_;
   struct AcceptedOutline {
     Cone cone;
-    std::vector<std::uint32_t> inliers;
+    std::size_t begin, end;  // its inliers: accepted_inliers_[begin, end)
   };
-  std::vector<AcceptedOutline> blob_accepted_;  // the blob's marbles so far, with their rays
+  std::vector<AcceptedOutline> blob_accepted_;  // the blob's marbles so far
+  std::vector<std::uint32_t> accepted_inliers_;
   std::vector<Eigen::Vector3d> accepted_centres_;
 };
 
