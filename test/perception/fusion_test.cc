@@ -30,6 +30,24 @@ TEST(MarbleFusion, ConfidenceGrowsWithSightingsAndIdsAreStable) {
   EXPECT_NEAR(fusion.tracks()[0].position.x(), 3.0, 0.05);
 }
 
+// A track's centre and radius are running means of its sightings, a lidar sighting weighing
+// 1 and a camera one camera_weight: the second lidar sighting moves them halfway, a camera
+// one after two lidar ones by 0.3 / 2.3 of the way.
+TEST(MarbleFusion, PositionAndRadiusAreWeightedRunningMeans) {
+  MarbleFusion fusion;
+  fusion.addDetections(0, {{Vec2(3.0, 1.0), MarbleSource::kLidar, 0.49}});
+  fusion.addDetections(1, {{Vec2(3.1, 1.0), MarbleSource::kLidar, 0.51}});
+  ASSERT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_NEAR(fusion.tracks()[0].position.x(), 3.05, 1e-12);
+  EXPECT_NEAR(fusion.tracks()[0].radius, 0.50, 1e-12);
+  fusion.addDetections(2, {{Vec2(3.2, 1.2), MarbleSource::kCamera, 0.56}});
+  ASSERT_EQ(fusion.tracks().size(), 1u);
+  const double k = 0.3 / 2.3;
+  EXPECT_NEAR(fusion.tracks()[0].position.x(), 3.05 + k * 0.15, 1e-12);
+  EXPECT_NEAR(fusion.tracks()[0].position.y(), 1.0 + k * 0.2, 1e-12);
+  EXPECT_NEAR(fusion.tracks()[0].radius, 0.50 + k * 0.06, 1e-12);
+}
+
 TEST(MarbleFusion, TwoMarblesTwoTracks) {
   MarbleFusion fusion;
   for (int t = 0; t < 3; ++t) fusion.addDetections(t, {at(3, 1), at(3, 2.2)});
