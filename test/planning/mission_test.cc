@@ -125,6 +125,38 @@ TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
   EXPECT_TRUE(run.steps.back().goal.kind == GoalKind::kNone) << "stops at the end";
 }
 
+// Without a ROOM_PLAN the rooms go nearest first by path length on the map, each from the
+// room queued last, the start's room first. On fiveroom that chain is not the labels' order,
+// so a search in list order would show.
+TEST(MissionRoomOrder, NearestFirstChainsFromTheStartRoomByPathLength) {
+  const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/fiveroom.yaml");
+  const RoomGraph rooms = buildRoomGraph(world);
+  const auto planner = makePathPlanner(world.grid, PlannerConfig{});
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Trace run = drive(
+      mission, world.robot_start, 30, [](std::int64_t, const Pose2D&) {}, true);
+
+  int current = startRoom(rooms, Vec2(world.robot_start.x, world.robot_start.y));
+  ASSERT_NE(current, 0);
+  std::vector<int> rest, expected{current};
+  for (const RoomInfo& r : rooms.rooms())
+    if (r.label != current) rest.push_back(r.label);
+  while (!rest.empty()) {
+    auto best = rest.begin();
+    for (auto it = rest.begin(); it != rest.end(); ++it)
+      if (rooms.pathLength(current, *it) < rooms.pathLength(current, *best)) best = it;
+    current = *best;
+    expected.push_back(current);
+    rest.erase(best);
+  }
+  std::vector<int> by_label = expected;
+  std::sort(by_label.begin(), by_label.end());
+  ASSERT_NE(expected, by_label) << "fiveroom's nearest chain is its label order: no test";
+  std::string text;
+  for (int label : expected) text += (text.empty() ? "" : " ") + std::to_string(label);
+  EXPECT_TRUE(anyLine(run.log, "room order (nearest, no ROOM_PLAN): " + text)) << text;
+}
+
 // The node casts the sensors' view as soon as the pose is in (lookAhead), before MARBLES
 // and the step: the same mission, step for step, cell for cell. Every 7th tick the cast
 // ahead is from another pose (a pose the step is not given): the step casts anew.
