@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 namespace marblebot::learning {
 
@@ -40,9 +41,12 @@ RoomMdp::RoomMdp(const RoomGraphSpec& spec)
       next_[b][a] = a;
     }
   }
-  // Neighbours in label order, so that ties break the same way everywhere.
+  // Neighbours in label order, parallel doors by length, so that ties break the same way
+  // everywhere (std::sort keeps no order among equals: a key of its own for each move).
   for (auto& moves : adj_) {
-    std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) { return x.to < y.to; });
+    std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) {
+      return std::tie(x.to, x.length) < std::tie(y.to, y.length);
+    });
     max_degree_ = std::max(max_degree_, static_cast<int>(moves.size()));
   }
   for (int k = 0; k < n; ++k) {

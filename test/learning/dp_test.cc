@@ -36,6 +36,20 @@ TEST(Dp, TriangleSolvedByHand) {
   EXPECT_NEAR(policy.undiscounted_return, 27.0, 1e-9);
 }
 
+// A room's moves are in the order of the rooms they lead to, and two doors to the same room
+// in the order of their lengths, whatever the order of the spec's edges.
+TEST(RoomMdp, MovesGoByNeighbourThenByLength) {
+  ml::RoomGraphSpec spec = ml::testing::triangle();
+  spec.edges = {{1, 3, 4.0}, {1, 2, 3.0}, {2, 3, 2.0}, {2, 1, 1.0}};
+  const ml::RoomMdp mdp(spec);
+  ASSERT_EQ(mdp.degree(0), 3);
+  EXPECT_EQ(mdp.neighbour(0, 0), 1);
+  EXPECT_EQ(mdp.length(0, 0), 1.0);
+  EXPECT_EQ(mdp.neighbour(0, 1), 1);
+  EXPECT_EQ(mdp.length(0, 1), 3.0);
+  EXPECT_EQ(mdp.neighbour(0, 2), 2);
+}
+
 // On the seed's five rooms the optimum needs a move back through a visited room
 // (5 → 3 → 4 → 3 → 2 → 1): the value iteration inside a set.
 TEST(Dp, FiveRoomsNeedsMovesThroughVisitedRooms) {
