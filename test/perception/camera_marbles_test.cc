@@ -37,6 +37,9 @@ TEST(CameraMarbles, TheHueWindowIsCheckedAndMayBeOneHue) {
     c.hue_min = lo, c.hue_max = hi;
     EXPECT_THROW(CameraMarbleDetector{c}, std::invalid_argument) << lo << ".." << hi;
   }
+  CameraMarbleConfig widest;
+  widest.hue_min = 90, widest.hue_max = 150;
+  EXPECT_NO_THROW(CameraMarbleDetector{widest});
   CameraMarbleConfig one;
   one.hue_min = one.hue_max = 120;
   CameraMarbleDetector detector(one);

@@ -216,6 +216,14 @@ TEST(PathProjection, DistanceProgressRemaining) {
   EXPECT_EQ(lookaheadPoint(path, {2.0, -1.0}, 30.0), Vec2(4, 3));
 }
 
+// A path may hold a vertex twice (a leg of length 0, as a plan that starts on its first
+// waypoint does): the lookahead point at the start of such a leg is its vertex, not 0/0.
+TEST(PathProjection, ALegOfLengthZeroGivesItsVertex) {
+  const std::vector<Vec2> path = {{1, 1}, {1, 1}, {3, 1}};
+  EXPECT_EQ(lookaheadPoint(path, {1.0, 1.0}, 0.0), Vec2(1, 1));
+  EXPECT_EQ(lookaheadPoint(path, {1.0, 0.5}, 1.5), Vec2(2.5, 1));
+}
+
 // A point as near to a later leg of the path as to an earlier one projects onto the
 // earlier: the follower must not skip ahead along a U-shaped path.
 TEST(PathProjection, ATieGoesToTheEarlierPartOfThePath) {
