@@ -3,6 +3,8 @@
 #include "common/lcm_node.h"
 
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -282,6 +284,17 @@ TEST(LcmDatagramFilter, PortsOfUrlsAndKindsOfChannels) {
   EXPECT_FALSE(isPlainChannel(".*"));
   EXPECT_FALSE(isPlainChannel("MARBLES_.*"));
   EXPECT_FALSE(isPlainChannel(""));
+}
+
+// A channel's block jumps past itself when the name does not match, and a classic BPF jump
+// reaches 255 instructions: a 507-character name (a block of 257) is the longest whose filter
+// is attached; one character more is refused. (LCM's own names stop at 63 characters.)
+TEST(LcmDatagramFilter, TheLongestNameAJumpReachesIsAttached) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  EXPECT_TRUE(keepOnlyLcmChannels(fd, {std::string(507, 'A')}, false));
+  EXPECT_FALSE(keepOnlyLcmChannels(fd, {std::string(508, 'A')}, false));
+  close(fd);
 }
 
 TEST(LcmDatagramFilter, NodesOffUdpmHaveNoFilter) {
