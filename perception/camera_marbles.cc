@@ -8,6 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "perception/floor_sphere.h"
+
 namespace marblebot::perception {
 namespace {
 
@@ -25,10 +27,15 @@ constexpr std::size_t kRescored = 4;
 // little worse than a free cone does (on the tuning seeds the free cone kept on a loss of one
 // inlier was off by 9 % in range where the floor fit was off by 2 %).
 constexpr double kFloorFitKeeps = 0.8;
+// The direction through pixel (u, v), not normalised (x = 1). Pixel (u, v) is centred at
+// (u, v) in the coordinates of the principal point (the simulator's renderer and OpenCV's
+// convention).
+Ray pixelDirection(const CameraFrame& f, double u, double v) {
+  return Ray(1.0, -(u - f.cx) / f.fx, -(v - f.cy) / f.fy);
+}
+
 Ray pixelRay(const CameraFrame& f, double u, double v) {
-  // Pixel (u, v) is centred at (u, v) in the coordinates of the principal point (the
-  // simulator's renderer and OpenCV's convention).
-  return Ray(1.0, -(u - f.cx) / f.fx, -(v - f.cy) / f.fy).normalized();
+  return pixelDirection(f, u, v).normalized();
 }
 
 struct ConeFit {
@@ -120,7 +127,7 @@ double coverage(const CameraFrame& f, const cv::Mat& mask, const Ray& axis, doub
     for (double x = box.x; x < box.x + box.width; x += step_x) {
       const int px = static_cast<int>(x), py = static_cast<int>(y);
       // Inside the cone: d·axis ≥ |d| cos β, for the pixel's ray d unnormalised.
-      const Ray d(1.0, -(px - f.cx) / f.fx, -(py - f.cy) / f.fy);
+      const Ray d = pixelDirection(f, px, py);
       const double along = d.dot(axis);
       if (along <= 0.0 || along * along < cos2_beta * d.squaredNorm()) continue;
       ++inside;
@@ -375,7 +382,7 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
   blob_accepted_.clear();
   accepted_inliers_.clear();
   const double rise = config_.sphere_radius - frame.mount_height;  // centre above the camera
-  floor_ = FloorSphere{config_.sphere_radius, rise};
+  const FloorSphere floor{config_.sphere_radius, rise};
   for (int found = 0; found < config_.max_per_blob; ++found) {
     active_.clear();
     for (std::uint32_t i = 0; i < rays_.size(); ++i) {
@@ -388,9 +395,9 @@ void CameraMarbleDetector::fitBlob(const CameraFrame& frame, const std::vector<c
     Eigen::Vector3d floor_centre =
         (config_.sphere_radius / std::sin(best.beta + offset_)) * best.axis;
     for (int round = 0; round < 2; ++round) {
-      if (!refineFloorSphere(floor_, rays_, inliers_, offset_, &floor_centre)) break;
+      if (!refineFloorSphere(floor, rays_, inliers_, offset_, &floor_centre)) break;
       const Cone cone{floor_centre.normalized(),
-                      floorSphereHalfAngle(floor_, floor_centre, offset_)};
+                      floorSphereHalfAngle(floor, floor_centre, offset_)};
       collectInliers(cone, &refined_inliers_);
       const double keeps = round == 0 ? kFloorFitKeeps : 1.0;
       if (static_cast<double>(refined_inliers_.size()) < keeps * inliers_.size()) break;

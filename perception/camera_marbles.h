@@ -25,7 +25,6 @@
 #include <vector>
 
 #include "common/geometry.h"
-#include "perception/floor_sphere.h"
 
 namespace marblebot::perception {
 
@@ -110,7 +109,6 @@ class CameraMarbleDetector {
   bool hidesAnAcceptedOutline(const Cone& cone) const;
 
   CameraMarbleConfig config_;
-  FloorSphere floor_;  // the marble's outline model for the frame being processed
   double tolerance_ = 0.0, offset_ = 0.0;  // rad, for the frame being processed
   // Reused buffers.
   cv::Mat coarse_;               // blue mask of every second pixel of every second row

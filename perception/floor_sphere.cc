@@ -63,7 +63,9 @@ bool refineFloorSphere(const FloorSphere& sphere, std::span<const Vector3d> rays
     Eigen::Vector2d step = -jtj.ldlt().solve(jtr);
     if (!step.allFinite()) return false;
     // The residuals are far from linear in the range (β ≈ R / range): a full step from a
-    // start well off can overshoot, so it is halved until the cost falls.
+    // start well off can overshoot, so it is halved until the cost falls. The trials form no
+    // normal equations: the taken point's are formed once more below, which is cheaper
+    // (forming them in every trial measured 170 → 183 µs a frame: halvings are common).
     Vector3d next = c;
     double next_cost = cost;
     for (int halving = 0; halving < 12; ++halving, step *= 0.5) {
