@@ -17,6 +17,19 @@ bool same(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
 }
 
+// Where the generated image lies in the world and where the robot starts: the committed
+// world's YAML (what the generator wrote next to its image; the image is centred on the
+// world's origin).
+void expectPlacedAsCommitted(const GeneratedMap& generated, const std::string& yaml) {
+  const World world = loadWorld(worlds() + yaml);
+  EXPECT_NEAR(generated.origin.x(), world.grid.origin().x(), 1e-9) << yaml;
+  EXPECT_NEAR(generated.origin.y(), world.grid.origin().y(), 1e-9) << yaml;
+  EXPECT_NEAR(generated.origin.x() + 0.5 * generated.image.cols * generated.resolution, 0.0, 1e-9);
+  EXPECT_NEAR(generated.origin.y() + 0.5 * generated.image.rows * generated.resolution, 0.0, 1e-9);
+  EXPECT_NEAR(generated.robot_start.x, world.robot_start.x, 1e-9) << yaml;
+  EXPECT_NEAR(generated.robot_start.y, world.robot_start.y, 1e-9) << yaml;
+}
+
 TEST(ClutteredMap, SameSeedSameMapOtherSeedAnother) {
   ClutteredMapParams p;
   p.width = 500;
@@ -44,6 +57,7 @@ TEST(ClutteredMap, RegeneratingSeedOneGivesTheCommittedWorld) {
   const GeneratedMap generated = makeClutteredMap(ClutteredMapParams{});
   EXPECT_TRUE(same(generated.image, committed))
       << "worlds/cluttered.png is not seed 1's map: run tools/make-cluttered-world";
+  expectPlacedAsCommitted(generated, "cluttered.yaml");
 }
 
 TEST(ClutteredMap, TheCommittedWorldIsLargeUnlabelledAndEveryMarblePlaceIsReachable) {
@@ -81,6 +95,7 @@ TEST(ClutteredMap, TheArenaIsFourByThreeMetresInside) {
   EXPECT_EQ(cv::countNonZero(arena.image == kSlamFree), 80 * 60);
   const cv::Mat committed = cv::imread(worlds() + "arena.png", cv::IMREAD_UNCHANGED);
   EXPECT_TRUE(same(committed, arena.image)) << "stale: run tools/make-cluttered-world";
+  expectPlacedAsCommitted(arena, "arena.yaml");
 }
 
 }  // namespace

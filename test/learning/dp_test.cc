@@ -103,6 +103,25 @@ TEST(Heuristic, WithinTwoPercentOfDpOnTheSeedsFourteenRooms) {
   EXPECT_LT((dp.startValue() - h.rollout.discounted_return) / dp.startValue(), 0.02);
 }
 
+// The greedy walk picks the room of the highest reward per discount spent, gain / (1 − d).
+// Start 1 between room 2 (one move, 1-2 length 1) and room 3 (two moves, 1-4-3, each
+// length 1); p 2: 0.7, 3: 1.0, 4: 0.05, scale 20, dist_factor 1, unit 1, γ 0.9. By hand:
+//   room 2: gain 20·0.7 − 1 = 13, d 0.9: rate 13 / 0.1 = 130;
+//   room 3: gain (20·0.05 − 1) + 0.9·(20 − 1) = 17.1, d 0.81: rate 17.1 / 0.19 = 90.
+// So 2 first, then 3 through 1 and 4: 13 − 0.9 + 0.81·0 + 0.729·19 = 25.951. The far
+// room first (what a rate per move or per discount kept would pick) returns 23.39127.
+TEST(Heuristic, TheGreedyWalkTakesTheBestRewardPerDiscountSpent) {
+  ml::RoomGraphSpec spec;
+  spec.start = 1;
+  spec.labels = {1, 2, 3, 4};
+  spec.p = {0.1, 0.7, 1.0, 0.05};
+  spec.edges = {{1, 2, 1.0}, {1, 4, 1.0}, {4, 3, 1.0}};
+  spec.params = {20.0, 1.0, 1.0, 0.9};
+  const ml::HeuristicResult h = ml::solveHeuristic(ml::RoomMdp(spec));
+  EXPECT_NEAR(h.greedy_return, 25.951, 1e-9);
+  EXPECT_EQ(h.rollout.order, (std::vector<int>{1, 2, 4, 3}));
+}
+
 // A 4 × 4 grid of rooms with drawn probabilities and door-to-door lengths (the raw engine's
 // integers: the same numbers on every standard library).
 ml::RoomGraphSpec drawnGrid(unsigned seed) {

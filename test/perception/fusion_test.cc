@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "perception/marble_fusion.h"
 #include "synthetic.h"
@@ -240,6 +242,33 @@ TEST(CameraConfirmation, OffEveryTrackIsAMarble) {
   for (int f = 0; f < 5; ++f) fusion.checkFrame(kCamera, Pose2D{});
   ASSERT_EQ(fusion.confirmed().size(), 1u);
   EXPECT_NEAR(fusion.confirmed()[0].confidence, 1 - std::exp(-2.0 / 3.0), 1e-12);
+}
+
+// The sweep's field of view ends at its last beam: a marble where one beam more would
+// point is out of view and kept, whatever lies in memory past the last reading (here a
+// hidden "no return", which would look through it); one at the last beam is seen through.
+TEST(MarbleFusion, AMarblePastTheLastBeamIsOutOfView) {
+  Scan scan = testing::makeScan({}, Pose2D{});
+  const std::size_t beams = scan.ranges.size();
+  std::vector<float> ranges;
+  ranges.reserve(beams + 1);
+  ranges.assign(scan.ranges.begin(), scan.ranges.end());
+  ranges.push_back(std::numeric_limits<float>::infinity());
+  ranges.pop_back();
+  scan.ranges = std::move(ranges);
+  auto atBeam = [&](double beam, double range) {
+    const double bearing = scan.angle_min + beam * scan.angle_increment;
+    return at(scan.mount.x() + range * std::cos(bearing),
+              scan.mount.y() + range * std::sin(bearing));
+  };
+  const double last = static_cast<double>(beams) - 1.0;
+  MarbleFusion fusion;
+  fusion.addDetections(0, {atBeam(last, 2.0), atBeam(last + 1.0, 4.0)});
+  ASSERT_EQ(fusion.tracks().size(), 2u);
+  const int past = fusion.tracks()[1].id;
+  for (int t = 1; t <= fusion.config().drop_misses; ++t) fusion.checkScan(t, scan, Pose2D{});
+  ASSERT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_EQ(fusion.tracks()[0].id, past);
 }
 
 }  // namespace

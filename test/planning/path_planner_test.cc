@@ -205,6 +205,19 @@ TEST(PathFollower, TheCarrotIsPulledBackUntilTheLineToItClearsAPost) {
   EXPECT_DOUBLE_EQ(later.tolerance, 1.0);
 }
 
+// The line to the carrot is sampled up to 1000 m (longer than any map); a longer one (only
+// an absurd pose makes one) has no known clearance, and the carrot is pulled back.
+TEST(PathFollower, ALineUpToAThousandMetresIsSampled) {
+  const std::vector<Vec2> path = {{0, 0}, {2000, 0}};
+  const auto open = [](const Vec2&) { return 5.0; };
+  PathFollower at_bound(path, {1000.0, 1.5, 0.3, 1.0}, open);
+  EXPECT_FALSE(at_bound.step({0, 0}).sighted);
+  PathFollower beyond(path, {1000.5, 1.5, 0.3, 1.0}, open);
+  const auto s = beyond.step({0, 0});
+  EXPECT_TRUE(s.sighted);
+  EXPECT_LE(s.waypoint.x(), 1000.0 + 1e-9);
+}
+
 TEST(PathProjection, DistanceProgressRemaining) {
   const std::vector<Vec2> path = {{0, 0}, {4, 0}, {4, 3}};
   const auto p = projectOntoPath(path, {5.0, 1.0});
