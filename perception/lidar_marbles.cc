@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "perception/chord_screen.h"
 #include "perception/corner_fit.h"
 #include "perception/line_fit.h"
 
@@ -79,27 +80,6 @@ class KasaSums {
 double circleRmsLowerBound(double a, double radius, std::size_t n) {
   const double k = std::sqrt(static_cast<double>(n));
   return (-2.0 * radius + std::sqrt(4.0 * radius * radius + 4.0 * k * a)) / (2.0 * k);
-}
-
-// The chord screen, O(1) and before any fit: for a point P on a circle of radius R
-// through A and B, its distance from the chord AB is h = |PA| |PB| / (2R) (the triangle's
-// area two ways). With A, B the window's ends and P its middle point, a marble arc (R
-// within the Kåsa screen's band, bulging towards the sensor) has h in
-// [|PA||PB| / 2Rmax, |PA||PB| / 2Rmin], give or take the noise of three points. Straight
-// walls (h ≈ 0 over a long chord), arcs curving away (room corners seen from inside) and
-// tight bends are dropped here. What it can miss: an arc whose middle point is more
-// than `slack` off, which the fits would then have had to accept despite it.
-bool chordFits(const Vec2& a, const Vec2& p, const Vec2& b, const Vec2& sensor, double r_min,
-               double r_max, double slack) {
-  const Vec2 chord = b - a;
-  const double length = chord.norm();
-  if (length < 1e-9) return false;
-  // Signed distance of P from the chord, positive on the sensor's side.
-  const Vec2 normal = Vec2(-chord.y(), chord.x()) / length;
-  const double side = normal.dot(sensor - a) >= 0.0 ? 1.0 : -1.0;
-  const double h = side * normal.dot(p - a);
-  const double product = (p - a).norm() * (p - b).norm();
-  return h >= product / (2.0 * r_max) - slack && h <= product / (2.0 * r_min) + slack;
 }
 
 // Fits one window and applies every acceptance test; nullopt when it is no marble arc.

@@ -94,7 +94,19 @@ TEST_F(LoopFixture, NoPoseStops) {
   EXPECT_EQ(loop.onScan(scanAt(0)).mode, Mode::kNoPose);
   loop.onPose(poseAt(0));
   EXPECT_EQ(loop.onScan(scanAt(1)).mode, Mode::kDriving) << "0.1 s old pose is bridged";
+  EXPECT_EQ(loop.onScan(scanAt(5)).mode, Mode::kDriving) << "0.5 s old (pose_max_age) too";
   EXPECT_EQ(loop.onScan(scanAt(6)).mode, Mode::kNoPose) << "0.6 s old pose is not";
+}
+
+// A pose ahead of the scan is used as far ahead as the oldest one allowed is behind it.
+TEST_F(LoopFixture, APoseAheadOfTheScanIsUsedUpToTheMaximumAge) {
+  loop.onGoal(goalAt(0));
+  loop.onPose(poseAt(5 * kTick));
+  EXPECT_EQ(loop.onScan(scanAt(0)).mode, Mode::kDriving) << "0.5 s ahead";
+  ControlLoop other(controller, LoopConfig{});
+  other.onGoal(goalAt(0));
+  other.onPose(poseAt(6 * kTick));
+  EXPECT_EQ(other.onScan(scanAt(0)).mode, Mode::kNoPose) << "0.6 s ahead";
 }
 
 TEST_F(LoopFixture, OldPoseIsAdvancedAlongItsVelocities) {

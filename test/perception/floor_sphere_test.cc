@@ -89,6 +89,36 @@ TEST(FloorSphere, AShortNoisyArcFixesTheCentreBetterThanAFreeCone) {
   EXPECT_GT((free_centre - centre).norm(), 1.0) << free_centre.transpose();
 }
 
+// The header's cost, written out: the sum over rays of ((cos φ − d·axis) / sin φ)², with φ
+// the outline's half-angle at centre c.
+double firstOrderCost(const FloorSphere& s, const std::vector<Vector3d>& rays, const Vector3d& c) {
+  const double phi = floorSphereHalfAngle(s, c, 0.0);
+  double cost = 0.0;
+  for (const Vector3d& d : rays) {
+    const double r = (std::cos(phi) - d.dot(c.normalized())) / std::sin(phi);
+    cost += r * r;
+  }
+  return cost;
+}
+
+// On rays with an error the fit ends where its cost is flat: its derivatives are those of
+// its cost. A near marble (1.2 m, half-angle 25°), where the half-angle's own derivative
+// weighs most. The slope there is ~1e-10 (rounding); a Jacobian off by the half-angle's
+// cosine leaves the fit 1e-5 m off the minimum, where the slope is ~1e-5.
+TEST(FloorSphere, RefinementEndsAtTheLeastSquaresMinimum) {
+  const FloorSphere s{0.5, 0.15};
+  const Vector3d centre(1.2, 0.4, 0.15);
+  const auto rays = outline(s, centre, -0.3, 1.9, 20, 0.01);
+  Vector3d fit(1.3, 0.3, 0.15);
+  ASSERT_TRUE(refineFloorSphere(s, rays, all(rays.size()), 0.0, &fit, 30));
+  const double h = 1e-7;
+  for (const Vector3d& e : {Vector3d::UnitX().eval(), Vector3d::UnitY().eval()}) {
+    const double slope =
+        (firstOrderCost(s, rays, fit + h * e) - firstOrderCost(s, rays, fit - h * e)) / (2.0 * h);
+    EXPECT_LT(std::abs(slope), 1e-7) << e.transpose();
+  }
+}
+
 TEST(FloorSphere, RefinementRefusesACentreBehindTheCamera) {
   const FloorSphere s{0.5, 0.15};
   const auto rays = outline(s, Vector3d(3.0, 0.0, 0.15), 0.0, 1.0, 6);
