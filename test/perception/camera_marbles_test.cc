@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "synthetic.h"
 
@@ -26,6 +27,23 @@ TEST(CameraMarbles, NothingBlueNothingFound) {
   cv::rectangle(image.rgb, cv::Rect(50, 50, 100, 60), cv::Scalar(200, 30, 30), cv::FILLED);
   CameraMarbleDetector detector;
   EXPECT_TRUE(detector.detect(image.frame(), Pose2D{}).empty());
+}
+
+// A frame without pixels (no image, or a size of 0) has no marbles, and is no error.
+TEST(CameraMarbles, AFrameWithoutPixelsHasNone) {
+  SyntheticImage image;
+  cv::circle(image.rgb, {160, 120}, 40, cv::Scalar(0, 0, 204), cv::FILLED);
+  CameraMarbleDetector detector;
+  ASSERT_FALSE(detector.detect(image.frame(), Pose2D{}).empty());
+  for (const auto& [width, height] : {std::pair{0, 240}, std::pair{320, 0}, std::pair{0, 0}}) {
+    CameraFrame frame = image.frame();
+    frame.width = width;
+    frame.height = height;
+    EXPECT_TRUE(detector.detect(frame, Pose2D{}).empty()) << width << " × " << height;
+  }
+  CameraFrame none = image.frame();
+  none.rgb = nullptr;
+  EXPECT_TRUE(detector.detect(none, Pose2D{}).empty());
 }
 
 // The hue window must lie within 90..150 (where blue is the largest channel, the blue test's
