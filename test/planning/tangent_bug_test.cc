@@ -80,6 +80,25 @@ Outcome drive(const GridMap& map, Pose2D pose, const Vec2& goal, BugVariant vari
   return out;
 }
 
+// A post 2 m ahead across the line to the goal, open ground at 2 m + `step` round it: its
+// edges are endpoints when the range step is at least `jump` (1 m) and not below it.
+BugStep stepPastAPost(float step) {
+  const sim::LidarConfig lidar;
+  std::vector<float> ranges(lidar.beams, 2.0f + step);
+  for (int i = 0; i < lidar.beams; ++i) {
+    if (std::abs(lidar.angle_min + i * lidar.angleIncrement()) <= 0.3) ranges[i] = 2.0f;
+  }
+  TangentBug bug(TangentBugConfig{}, {20.0, 0.0});
+  return bug.step(sim::makeLaserScan(lidar, std::move(ranges)), Pose2D{});
+}
+
+TEST(TangentBug, ARangeStepOfTheJumpIsAnEdgeAndASmallerOneIsNot) {
+  const Vec2 at_jump = stepPastAPost(1.0f).waypoint;  // 2 m and 3 m: a step of exactly 1 m
+  EXPECT_GT(std::abs(std::atan2(at_jump.y(), at_jump.x())), 0.3) << at_jump.transpose();
+  const Vec2 below = stepPastAPost(0.99f).waypoint;  // no edge: straight for the goal
+  EXPECT_LT(std::abs(std::atan2(below.y(), below.x())), 1e-9) << below.transpose();
+}
+
 // 24 m × 14 m (0.2 m cells) with a 2 m × 6 m block across the straight line.
 GridMap convexMap() {
   auto rows = boxRows(120, 70);
