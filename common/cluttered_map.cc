@@ -238,8 +238,8 @@ void Generator::chair(cv::Mat& m, cv::Point2d c, double angle_deg) {
   const double a = angle_deg * std::numbers::pi / 180.0;
   if (chance(0.5)) {
     const double s = px(0.21);
-    for (int k = 0; k < 4; ++k) {
-      const double t = a + std::numbers::pi * (0.25 + 0.5 * k);
+    for (int leg = 0; leg < 4; ++leg) {
+      const double t = a + std::numbers::pi * (0.25 + 0.5 * leg);
       dot(m, c + cv::Point2d(std::cos(t), std::sin(t)) * s * std::numbers::sqrt2);
     }
   } else {

@@ -3,6 +3,8 @@
 #include "common/lcm_node.h"
 
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -295,6 +297,28 @@ TEST(LcmDatagramFilter, TheLongestNameAJumpReachesIsAttached) {
   EXPECT_TRUE(keepOnlyLcmChannels(fd, {std::string(507, 'A')}, false));
   EXPECT_FALSE(keepOnlyLcmChannels(fd, {std::string(508, 'A')}, false));
   close(fd);
+}
+
+// The filter goes on the process's IPv4 UDP sockets bound to the bus's port: one bound on
+// loopback is found by its port; a datagram socket of another family has no port and is
+// never found, whatever port is asked for (here 1).
+TEST(LcmDatagramFilter, OnlyIpv4UdpSocketsAreFoundByTheirPort) {
+  const int udp = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(udp, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(udp, reinterpret_cast<const sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t size = sizeof addr;
+  ASSERT_EQ(getsockname(udp, reinterpret_cast<sockaddr*>(&addr), &size), 0);
+  EXPECT_TRUE(udpSocketsOnPort(ntohs(addr.sin_port)).contains(udp));
+
+  const int local = socket(AF_UNIX, SOCK_DGRAM, 0);
+  ASSERT_GE(local, 0);
+  EXPECT_FALSE(udpSocketsOnPort(1).contains(local));
+  EXPECT_FALSE(udpSocketsOnPort(ntohs(addr.sin_port)).contains(local));
+  close(local);
+  close(udp);
 }
 
 TEST(LcmDatagramFilter, NodesOffUdpmHaveNoFilter) {

@@ -137,6 +137,25 @@ TEST(PreferredRadius, AWideWayRoundBeatsAGapTheControllerBalksAtButTheGapStaysOp
   EXPECT_LT(only.min_clearance, 0.45);
 }
 
+// A start nearer a wall than the robot's radius moves to the nearest cell where the robot
+// fits, and a cell whose clearance is the radius itself is one (0.25 m and 2.5 × 0.1 m are
+// exact in the float clearance map). 4 m × 2 m at 0.1 m: the column 3 cells from the west
+// wall has clearance (3 − 0.5) · 0.1 = 0.25 m.
+TEST(SnappedStart, ACellWithClearanceEqualToTheRadiusFits) {
+  const GridMap map = textMap(boxRows(40, 20), 0.1);
+  PlannerConfig config;
+  config.robot_radius = config.preferred_radius = 0.25;
+  config.smooth = false;
+  const auto planner = makePathPlanner(map, config);
+  const Vec2 at_radius = map.pixelCentre({3, 10});
+  ASSERT_EQ(planner->clearance(at_radius), 0.25);
+  const Vec2 start = map.pixelCentre({2, 10});  // 0.15 m: too near
+  const Path path = planner->plan(start, map.pixelCentre({30, 10}));
+  ASSERT_TRUE(path.ok()) << path.reason;
+  ASSERT_GE(path.points.size(), 2u);
+  EXPECT_EQ(path.points[1], at_radius) << path.points[1].transpose();
+}
+
 TEST(PathFollower, CarrotRunsAheadAndProgressNeverGoesBack) {
   const std::vector<Vec2> path = {{0, 0}, {10, 0}, {10, 10}};
   PathFollower follower(path, {2.0, 1.5, 0.3, 1.0});

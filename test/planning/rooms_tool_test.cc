@@ -41,6 +41,9 @@ TEST_F(RoomsTool, WritesCsvJsonAndPicture) {
             0)
       << err_;
   EXPECT_NE(out_.find("rooms       5 from the label image"), std::string::npos) << out_;
+  // Without --segment and --score the tool neither segments nor scores.
+  EXPECT_EQ(out_.find("segmentation (threshold"), std::string::npos) << out_;
+  EXPECT_EQ(out_.find("score "), std::string::npos) << out_;
   const auto j = nlohmann::json::parse(read(path("g.json")));
   EXPECT_EQ(j["start"], 3);
   EXPECT_EQ(j["edges"].size(), 4u);
