@@ -2,8 +2,8 @@
 // and counted, HEARTBEAT with counters.
 #include "common/lcm_node.h"
 
-#include <gtest/gtest.h>
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
