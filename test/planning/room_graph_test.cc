@@ -130,6 +130,20 @@ TEST_P(ProjectRoomGraph, StartRoomIsTheRoomOfTheRobotStart) {
             world_.roomAt(world_.robot_start.position()));
 }
 
+// A start off every room (here in the wall west of the robot's start) gets the room of the
+// nearest labelled cell: one of the rooms a cell away from it.
+TEST_P(ProjectRoomGraph, AStartInAWallGetsTheNearestRoom) {
+  const double step = graph_.grid().resolution();
+  Vec2 p = world_.robot_start.position();
+  while (graph_.roomAt(p) != 0) p.x() -= step;
+  std::set<int> near;
+  for (const Vec2& d : {Vec2(step, 0), Vec2(-step, 0), Vec2(0, step), Vec2(0, -step)}) {
+    if (const int label = graph_.roomAt(p + d); label != 0) near.insert(label);
+  }
+  ASSERT_FALSE(near.empty());
+  EXPECT_TRUE(near.contains(startRoom(graph_, p))) << startRoom(graph_, p);
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, ProjectRoomGraph, ::testing::ValuesIn(kProjectWorlds));
 
 // The seed's fiveroom topology, spelled out (docs/worlds.md): 1-2, 2-3, 3-4, 3-5 only.
