@@ -46,6 +46,24 @@ TEST(LidarMarbles, FreeStandingMarblesAtSeveralRanges) {
   }
 }
 
+// A marble seen by exactly min_points beams (5) as a segment of its own, as far marbles
+// in the open are: that one window is judged, and passes.
+TEST(LidarMarbles, AMarbleOfExactlyMinPointsIsFound) {
+  int cases = 0;
+  for (double d = 8.0; d < 9.6; d += 0.05) {
+    const Vec2 centre(d, 0.1 * d);
+    SyntheticWorld world{{}, {{centre, kSection}}};
+    const Scan scan = makeScan(world, Pose2D{});
+    const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+    if (segments.size() != 1 || segments[0].size() != 5) continue;
+    ++cases;
+    const auto found = detect(world, Pose2D{});
+    ASSERT_EQ(found.size(), 1u) << d;
+    EXPECT_LT((found[0].world - centre).norm(), 0.05) << d;
+  }
+  EXPECT_GE(cases, 3);
+}
+
 TEST(LidarMarbles, WorldFrameFromPose) {
   const Pose2D pose{3.0, -2.0, 1.0};
   const Vec2 centre = toParent(pose, Vec2(3.0, -1.0));
@@ -247,23 +265,27 @@ TEST(LidarMarbles, AnOpenBeamThroughTheCircleRejectsIt) {
 // the marble are one segment. A window of four face points and the marble's first point
 // fits a 0.49 m circle within the noise; the wall's line, running on into that window,
 // crosses the circle (its centre lies behind the face), so no marble can be there. The
-// real marble, whose arc leaves the face's line at once, must still be found.
+// real marble, whose arc leaves the face's line at once, must still be found. Also with the
+// corner-with-faces test off (faces_context 0), which rejects some of these windows too:
+// the wall test alone must.
 TEST(LidarMarbles, AWallFaceRunningIntoAnArcIsNoMarble) {
   const Vec2 marble(1.5, 3.4);
   SyntheticWorld world{{{{-10, 3}, {1, 3}}, {{1, 3}, {1, 3.2}}, {{1, 3.2}, {-10, 3.2}}},
                        {{marble, kSection}}};
-  for (double y : {0.0, 0.5, 1.0})
-    for (unsigned seed = 1; seed <= 3; ++seed) {
-      const Pose2D pose{-1.0, y, 1.0};
-      const Scan scan = makeScan(world, pose, 0.01, seed);
-      LidarMarbleConfig config;
-      config.noise_sigma = 0.01;
-      const auto segments = splitSegments(scanPoints(scan, pose), scan.angle_increment);
-      const auto found =
-          detectLidarMarbles(segments, scan.mount, pose, config, noReturnAngles(scan));
-      ASSERT_EQ(found.size(), 1u) << y << " " << seed;
-      EXPECT_LT((found[0].world - marble).norm(), 0.05) << y << " " << seed;
-    }
+  for (int faces : {LidarMarbleConfig{}.faces_context, 0})
+    for (double y : {0.0, 0.5, 1.0})
+      for (unsigned seed = 1; seed <= 3; ++seed) {
+        const Pose2D pose{-1.0, y, 1.0};
+        const Scan scan = makeScan(world, pose, 0.01, seed);
+        LidarMarbleConfig config;
+        config.noise_sigma = 0.01;
+        config.faces_context = faces;
+        const auto segments = splitSegments(scanPoints(scan, pose), scan.angle_increment);
+        const auto found =
+            detectLidarMarbles(segments, scan.mount, pose, config, noReturnAngles(scan));
+        ASSERT_EQ(found.size(), 1u) << faces << " " << y << " " << seed;
+        EXPECT_LT((found[0].world - marble).norm(), 0.05) << faces << " " << y << " " << seed;
+      }
 }
 
 TEST(LidarMarbles, TwoMarblesSideBySide) {
