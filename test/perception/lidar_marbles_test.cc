@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "synthetic.h"
 
@@ -62,6 +63,21 @@ TEST(LidarMarbles, AMarbleOfExactlyMinPointsIsFound) {
     EXPECT_LT((found[0].world - centre).norm(), 0.05) << d;
   }
   EXPECT_GE(cases, 3);
+}
+
+// Test 3 on the fixed-radius circle: its centre must lie at least ρ/2 beyond the nearest
+// arc point. Points on the flank of a marble only (62°..80° from the point facing the
+// sensor, the silhouette at 81°) have their nearest point 0.42ρ in front of the centre:
+// they pass the algebraic fit's looser ρ/4 screen and fail here, before the span test.
+TEST(LidarMarbles, AFlankOnlyArcFailsTheCurvatureTest) {
+  const Vec2 centre(3.0, 0.0);
+  std::vector<Vec2> points;
+  for (int k = 0; k < 6; ++k) {
+    const double from_front = (62.0 + 18.0 * k / 5.0) * std::numbers::pi / 180.0;
+    const double a = std::numbers::pi - from_front;
+    points.push_back(centre + kSection * Vec2(std::cos(a), std::sin(a)));
+  }
+  EXPECT_EQ(explainArc(points, Vec2(0.0, 0.0), LidarMarbleConfig{}), "curves away");
 }
 
 TEST(LidarMarbles, WorldFrameFromPose) {
