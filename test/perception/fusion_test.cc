@@ -170,9 +170,14 @@ TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
     Vec2 where;
     const Scan* scan;
   };
+  // Centre 27.5° off the camera's axis 4 m away: the disc (7.2° in radius) reaches past the
+  // 30° edge of the view, so a frame without it says nothing; the lidar sees it there.
+  const Vec2 at_edge = Vec2(kCamera.mount_x, 0) + 4.0 * Vec2(std::cos(0.48), std::sin(0.48));
+  const Scan edge = testing::makeScan({{}, {{at_edge, 0.49}}}, Pose2D{});
   const std::vector<Case> cases{
       {"out of the field of view (40° off the axis)", Vec2(4 * std::cos(0.7), 4 * std::sin(0.7)),
        &open},
+      {"cut by the edge of the field of view", at_edge, &edge},
       {"beyond the check range (9 m)", Vec2(9.2, 0), &open},
       {"closer than 1 m", Vec2(1.0, 0), &open},
       {"behind a wall the lidar sees at 2 m", Vec2(4, 0), &wall_in_front},
