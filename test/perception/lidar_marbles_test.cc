@@ -68,16 +68,18 @@ TEST(LidarMarbles, AMarbleOfExactlyMinPointsIsFound) {
 // Test 3 on the fixed-radius circle: its centre must lie at least ρ/2 beyond the nearest
 // arc point. Points on the flank of a marble only (62°..80° from the point facing the
 // sensor, the silhouette at 81°) have their nearest point 0.42ρ in front of the centre:
-// they pass the algebraic fit's looser ρ/4 screen and fail here, before the span test.
+// they pass the algebraic fit's looser ρ/4 screen and fail here, before the span test. The
+// sensor is the lidar's mount, 0.2 m ahead of the robot centre (distances from it, not from
+// the robot's origin).
 TEST(LidarMarbles, AFlankOnlyArcFailsTheCurvatureTest) {
-  const Vec2 centre(3.0, 0.0);
+  const Vec2 sensor(0.2, 0.0), centre = sensor + Vec2(3.0, 0.0);
   std::vector<Vec2> points;
   for (int k = 0; k < 6; ++k) {
     const double from_front = (62.0 + 18.0 * k / 5.0) * std::numbers::pi / 180.0;
     const double a = std::numbers::pi - from_front;
     points.push_back(centre + kSection * Vec2(std::cos(a), std::sin(a)));
   }
-  EXPECT_EQ(explainArc(points, Vec2(0.0, 0.0), LidarMarbleConfig{}), "curves away");
+  EXPECT_EQ(explainArc(points, sensor, LidarMarbleConfig{}), "curves away");
 }
 
 TEST(LidarMarbles, WorldFrameFromPose) {
