@@ -24,6 +24,18 @@ set(MARBLEBOT_REALTIME_RTF 4 CACHE STRING "simulator pace of the realtime stack 
 # tools/sanitize sets fiveroom in build-asan; the checks are the same.
 set(MARBLEBOT_BUS_FUZZ_WORLD bigworld CACHE STRING "world of the bus fuzz stack test")
 
+# MARBLEBOT_ASSERTIONS: the C++ library's own precondition checks (-D_GLIBCXX_ASSERTIONS):
+# an index past the end of a vector, array, span or string, front() of an empty one, or
+# * of an empty optional aborts with the line instead of reading a neighbour's bytes.
+# ASan sees a read past a heap block, not one that lands inside a vector's spare capacity or
+# inside a std::array; these checks see both. On in build-asan (tools/sanitize) and in the
+# mutation sampler's build (tools/mutants), off in build/, whose timings the benchmarks
+# report. docs/testing.md, "Sanitizers".
+option(MARBLEBOT_ASSERTIONS "abort on the C++ library's failed preconditions (-D_GLIBCXX_ASSERTIONS)" OFF)
+if(MARBLEBOT_ASSERTIONS)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+endif()
+
 if(MARBLEBOT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MARBLEBOT_FUZZ needs clang (libFuzzer): configure with "
                       "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
