@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace marblebot::learning {
 namespace {
@@ -130,6 +131,7 @@ HeuristicResult solveHeuristic(const RoomMdp& mdp) {
     if (improved) ++result.improvements;
   }
   result.rollout = walkOrder(mdp, order);
+  result.targets = std::move(order);
   return result;
 }
 

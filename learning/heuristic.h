@@ -22,7 +22,8 @@ inline constexpr const char* kHeuristicName = "greedy_2opt";
 Rollout walkOrder(const RoomMdp& mdp, const std::vector<int>& targets);
 
 struct HeuristicResult {
-  Rollout rollout;
+  Rollout rollout;             // the walk of `targets`
+  std::vector<int> targets;    // the plan: room indices; no 2-opt or or-opt move raises its return
   double greedy_return = 0.0;  // before improvement
   int improvements = 0;
 };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <random>
 #include <string>
 #include <vector>
@@ -152,6 +153,48 @@ TEST(Heuristic, ItsImprovementsAreTheRoundsThatRaisedTheReturn) {
     improved += better;
   }
   EXPECT_GT(improved, 0) << "some drawn grid is improved";
+}
+
+// The return of `targets` after each move of the improvement: every reversal of a stretch
+// (2-opt), and every move of a stretch of one to three rooms to any other place, the end of
+// the order included (or-opt). The test's own enumeration, written apart from the solver's.
+std::vector<double> neighbourReturns(const ml::RoomMdp& mdp, const std::vector<int>& targets) {
+  std::vector<double> returns;
+  const auto n = static_cast<std::ptrdiff_t>(targets.size());
+  for (std::ptrdiff_t first = 0; first < n; ++first) {
+    for (std::ptrdiff_t last = first + 1; last < n; ++last) {
+      std::vector<int> reversed = targets;
+      std::reverse(reversed.begin() + first, reversed.begin() + last + 1);
+      returns.push_back(ml::walkOrder(mdp, reversed).discounted_return);
+    }
+  }
+  for (std::ptrdiff_t len = 1; len <= 3; ++len) {
+    for (std::ptrdiff_t from = 0; from + len <= n; ++from) {
+      std::vector<int> rest = targets;
+      rest.erase(rest.begin() + from, rest.begin() + from + len);
+      for (std::ptrdiff_t to = 0; to <= static_cast<std::ptrdiff_t>(rest.size()); ++to) {
+        std::vector<int> moved = rest;
+        moved.insert(moved.begin() + to, targets.begin() + from, targets.begin() + from + len);
+        returns.push_back(ml::walkOrder(mdp, moved).discounted_return);
+      }
+    }
+  }
+  return returns;
+}
+
+// The plan the improvement ends at is a local optimum of both moves: on 200 drawn grids, no
+// reversal and no moved stretch (to any place, the end included) returns more than the plan,
+// and the rollout is the plan's walk.
+TEST(Heuristic, ThePlanIsALocalOptimumOfTwoOptAndOrOpt) {
+  for (unsigned seed = 1; seed <= 200; ++seed) {
+    const ml::RoomMdp mdp(drawnGrid(seed));
+    const ml::HeuristicResult h = ml::solveHeuristic(mdp);
+    EXPECT_EQ(h.targets.size(), 15u) << "grid " << seed;
+    EXPECT_EQ(ml::walkOrder(mdp, h.targets).discounted_return, h.rollout.discounted_return)
+        << "grid " << seed;
+    for (double r : neighbourReturns(mdp, h.targets))
+      ASSERT_LE(r, h.rollout.discounted_return + 1e-12) << "grid " << seed;
+  }
 }
 
 // A building beyond the dense solvers: a 5 × 5 grid of rooms. Every room is planned.
