@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "test/sim/sensor_worlds.h"
 
@@ -161,6 +162,71 @@ TEST(CameraTest, MarblePartlyBehindAWallEdgeIsCut) {
   EXPECT_NEAR(c.count, 0.5 * w.count, 0.05 * w.count);
   EXPECT_LE(c.u_max, static_cast<int>(config.cx()));
   EXPECT_EQ(c.u_min, w.u_min);
+}
+
+// Renders `marble` from `robot` in the open, the walls of `walled` without it, and both, and
+// checks each pixel of the third against the first two: the marble shows exactly where the
+// sphere is nearer than the walls' background. Returns {pixels shown, pixels in the open}.
+std::pair<int, int> expectMarbleShownWhereNearer(const GridMap& walled, const SceneMarble& marble,
+                                                 const Pose2D& robot) {
+  const GridMap open = openWorld();
+  const CameraConfig config;
+  RgbImage image;
+  CameraTruth alone, background, both;
+  renderCamera(Scene{&open, 2.0, {marble}}, robot, config, &image, &alone);
+  renderCamera(Scene{&walled, 2.0, {}}, robot, config, &image, &background);
+  renderCamera(Scene{&walled, 2.0, {marble}}, robot, config, &image, &both);
+  int shown = 0, in_the_open = 0;
+  for (std::size_t i = 0; i < alone.marble_id.size(); ++i) {
+    if (alone.marble_id[i] != 1) {
+      EXPECT_EQ(both.marble_id[i], -1) << "camera y " << robot.y << ", pixel " << i;
+      continue;
+    }
+    ++in_the_open;
+    if (std::abs(alone.depth[i] - background.depth[i]) < 1e-4f) continue;  // a tie
+    const bool nearer = alone.depth[i] < background.depth[i];
+    EXPECT_EQ(both.marble_id[i], nearer ? 1 : -1) << "camera y " << robot.y << ", pixel " << i;
+    shown += nearer;
+  }
+  return {shown, in_the_open};
+}
+
+// The cull of a marble behind the walls only skips work: a marble's pixels are those where
+// the sphere is nearer than the background, whatever part the wall hides. The camera steps
+// sideways 4 mm at a time, so the edge of a wall 2 m away sweeps across a marble 5 m away
+// a third of a pixel a step, from all of it hidden to none.
+TEST(CameraTest, AMarbleShowsWhereverItIsNearerThanTheWalls) {
+  const GridMap walled = openWorld([](double x, double y) { return x > 2.0 && x < 2.3 && y > 0; });
+  int partly_hidden = 0;
+  for (int step = -100; step <= 100; ++step) {
+    Pose2D robot = cameraAtOrigin(CameraConfig{});
+    robot.y = 0.004 * step;
+    const auto [shown, in_the_open] =
+        expectMarbleShownWhereNearer(walled, {1, Vec2(5.0, 0.0), 0.5}, robot);
+    partly_hidden += shown > 0 && shown < in_the_open;
+  }
+  EXPECT_GT(partly_hidden, 50);  // the sweep crossed the marble
+}
+
+// The same where the image's right edge cuts the marble and a wall 1.5 m away hides all of
+// it but the last columns. With the camera 5.5–6.1 cm left of the origin the wall's end
+// (y = −0.8, a cell edge) lies between the rays of the last two columns (318 and 319), and
+// the marble, centred on column 319's ray at 5 m, shows in column 319 alone.
+TEST(CameraTest, AMarbleCutByTheImageEdgeShowsInTheLastColumn) {
+  const GridMap walled =
+      openWorld([](double x, double y) { return x > 1.5 && x < 1.8 && y > -0.8; });
+  const CameraConfig config;
+  const double a = -(config.width - 1 - config.cx()) / config.fx();  // column 319's ray
+  const double angle = std::atan(a);
+  int last_column_only = 0;
+  for (int step = 0; step <= 32; ++step) {
+    Pose2D robot = cameraAtOrigin(config);
+    robot.y = 0.050 + 0.0005 * step;
+    const SceneMarble marble{1, Vec2(5.0 * std::cos(angle), robot.y + 5.0 * std::sin(angle)), 0.5};
+    const auto [shown, in_the_open] = expectMarbleShownWhereNearer(walled, marble, robot);
+    last_column_only += shown > 0 && shown < 0.1 * in_the_open;
+  }
+  EXPECT_GT(last_column_only, 0);
 }
 
 TEST(CameraTest, NearerMarbleOccludesTheFarther) {
