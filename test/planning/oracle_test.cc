@@ -141,6 +141,33 @@ TEST(Oracle, APointInAWallSnapsOnlyWithinTheSnapRadius) {
   EXPECT_FALSE(oracle.length({1.5, 1.5}, goal)) << "its free cell is diagonal, beyond 1 m";
 }
 
+// A map free up to its edges, with no robot radius: every cell is free, the edge rows and
+// columns included. Paths run along the first and last column and row, and a point just
+// outside the map snaps to the edge cell beside it (outside the map is wall).
+TEST(Oracle, WithNoRadiusTheMapsEdgeCellsAreFreeAndReached) {
+  const GridMap map = textMap({".....",  //
+                               ".....",  //
+                               ".....",  //
+                               "....."},
+                              1.0);
+  const Oracle oracle(map, {0.0, 1, 0.6});
+  for (int c = 0; c < 5; ++c) {
+    for (int r = 0; r < 4; ++r) EXPECT_TRUE(oracle.freeAt({c + 0.5, r + 0.5})) << c << ", " << r;
+  }
+  const auto along = [&](Vec2 a, Vec2 b) { return oracle.length(a, b).value_or(-1.0); };
+  EXPECT_NEAR(along({0.5, 0.5}, {0.5, 3.5}), 3.0, 1e-9);  // the first column
+  EXPECT_NEAR(along({4.5, 3.5}, {4.5, 0.5}), 3.0, 1e-9);  // the last column
+  EXPECT_NEAR(along({0.5, 3.5}, {4.5, 3.5}), 4.0, 1e-9);  // the top row
+  EXPECT_NEAR(along({4.5, 0.5}, {0.5, 0.5}), 4.0, 1e-9);  // the bottom row
+  // Just outside each side: snapped to the edge cell 0.8 m away (the snap radius is 0.6 m
+  // in cells: one cell), then along the map.
+  EXPECT_NEAR(along({2.5, -0.3}, {2.5, 3.5}), 3.0, 1e-9);  // below
+  EXPECT_NEAR(along({2.5, 4.3}, {2.5, 0.5}), 3.0, 1e-9);   // above
+  EXPECT_NEAR(along({-0.3, 1.5}, {4.5, 1.5}), 4.0, 1e-9);  // left
+  EXPECT_NEAR(along({5.3, 1.5}, {0.5, 1.5}), 4.0, 1e-9);   // right
+  EXPECT_FALSE(oracle.length({2.5, -1.7}, {2.5, 3.5})) << "two cells below: beyond the snap";
+}
+
 TEST(HeldKarp, MatchesBruteForceOnEightPoints) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 50.0);
