@@ -5,12 +5,11 @@
 #include <limits>
 #include <queue>
 
+#include "common/grid_steps.h"
+
 namespace marblebot::planning {
 
 namespace {
-
-constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 double octile(Pixel a, Pixel b) {
   const double dx = std::abs(a.col - b.col);
@@ -50,16 +49,16 @@ std::vector<Pixel> gridAStar(const Brushfire& brushfire, Pixel start, Pixel goal
     if (static_cast<std::size_t>(at) == target) break;
     const Pixel p{at % w, at / w};
     const double fp = factor(p);
-    for (int k = 0; k < 8; ++k) {
-      const Pixel q{p.col + kDc[k], p.row + kDr[k]};
+    for (const GridStep& move : kEightSteps) {
+      const Pixel q{p.col + move.dc, p.row + move.dr};
       if (!map.contains(q)) continue;
       const double fq = factor(q);
       if (fq < 0.0) continue;
       // A diagonal step must not squeeze between two forbidden cells.
-      if (k >= 4 && (factor({q.col, p.row}) < 0.0 || factor({p.col, q.row}) < 0.0)) continue;
+      if (move.diagonal && (factor({q.col, p.row}) < 0.0 || factor({p.col, q.row}) < 0.0)) continue;
       const std::size_t qi = index(q);
       if (closed[qi]) continue;
-      const double step = (k >= 4 ? std::sqrt(2.0) : 1.0) * 0.5 * (fp + fq);
+      const double step = (move.diagonal ? std::sqrt(2.0) : 1.0) * 0.5 * (fp + fq);
       const double cost = g[at] + step;
       if (cost < g[qi]) {
         g[qi] = cost;

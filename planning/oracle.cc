@@ -6,11 +6,11 @@
 #include <opencv2/imgproc.hpp>
 #include <queue>
 
+#include "common/grid_steps.h"
+
 namespace marblebot::planning {
 
 namespace {
-constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -161,9 +161,9 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
     // closed grid neighbour instead.
     if (i != source_cell && !lineOfSight(pos(s.parent[i]), ci)) {
       double best = kInf;
-      for (int k = 0; k < 8; ++k) {
-        const int c = i % w_ + kDc[k];
-        const int r = i / w_ + kDr[k];
+      for (const GridStep& move : kEightSteps) {
+        const int c = i % w_ + move.dc;
+        const int r = i / w_ + move.dr;
         if (c < 0 || r < 0 || c >= w_ || r >= h_) continue;
         const int j = index(c, r);
         if (!s.closed[j]) continue;
@@ -179,9 +179,9 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
     if (wanted[i] && --pending == 0) break;
     const int p = s.parent[i];
     const Vec2 pp = pos(p);
-    for (int k = 0; k < 8; ++k) {
-      const int c = i % w_ + kDc[k];
-      const int r = i / w_ + kDr[k];
+    for (const GridStep& move : kEightSteps) {
+      const int c = i % w_ + move.dc;
+      const int r = i / w_ + move.dr;
       if (c < 0 || r < 0 || c >= w_ || r >= h_) continue;
       const int j = index(c, r);
       if (!free_[j] || s.closed[j]) continue;

@@ -7,12 +7,11 @@
 #include <opencv2/ximgproc.hpp>
 #include <queue>
 
+#include "common/grid_steps.h"
+
 namespace marblebot::planning {
 
 namespace {
-
-constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 bool on(const cv::Mat& mask, Pixel p) {
   return p.col >= 0 && p.row >= 0 && p.col < mask.cols && p.row < mask.rows &&
@@ -43,8 +42,8 @@ std::vector<Pixel> Roadmap::toSkeleton(Pixel from) const {
       std::reverse(cells.begin(), cells.end());
       return cells;
     }
-    for (int k = 0; k < 8; ++k) {
-      const Pixel q{p.col + kDc[k], p.row + kDr[k]};
+    for (const GridStep& move : kEightSteps) {
+      const Pixel q{p.col + move.dc, p.row + move.dr};
       if (!on(allowed_, q)) continue;
       auto& seen = parent[static_cast<std::size_t>(q.row) * w + q.col];
       if (seen != -2) continue;
@@ -73,11 +72,11 @@ std::vector<Pixel> Roadmap::alongSkeleton(Pixel a, Pixel b) const {
     const Pixel p{at % w, at / w};
     if (f > g[at] + h(p) + 1e-9) continue;
     if (at == target) break;
-    for (int k = 0; k < 8; ++k) {
-      const Pixel q{p.col + kDc[k], p.row + kDr[k]};
+    for (const GridStep& move : kEightSteps) {
+      const Pixel q{p.col + move.dc, p.row + move.dr};
       if (!on(skeleton_, q)) continue;
       const std::int32_t qi = q.row * w + q.col;
-      const double cost = g[at] + (k >= 4 ? std::sqrt(2.0) : 1.0);
+      const double cost = g[at] + (move.diagonal ? std::sqrt(2.0) : 1.0);
       if (cost < g[qi]) {
         g[qi] = cost;
         parent[qi] = at;

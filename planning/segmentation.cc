@@ -1,10 +1,13 @@
 #include "planning/segmentation.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <queue>
+
+#include "common/grid_steps.h"
 
 namespace marblebot::planning {
 namespace {
@@ -71,18 +74,26 @@ void growSeeds(cv::Mat& labels, const cv::Mat& free_mask) {
       }
     }
   }
-  static constexpr int kDr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
-  static constexpr int kDc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+  // North, south, west, east, then the diagonals: the order the fronts were first grown in
+  // (it breaks ties between equal distances, so the rooms of the committed maps depend on it).
+  static constexpr std::array<GridStep, 8> kGrowSteps = {{{0, -1, false},
+                                                          {0, 1, false},
+                                                          {-1, 0, false},
+                                                          {1, 0, false},
+                                                          {-1, -1, true},
+                                                          {1, -1, true},
+                                                          {-1, 1, true},
+                                                          {1, 1, true}}};
   while (!queue.empty()) {
     const Front f = queue.top();
     queue.pop();
     if (f.distance > distance.at<double>(f.row, f.col)) continue;
     const int label = labels.at<int>(f.row, f.col);
-    for (int k = 0; k < 8; ++k) {
-      const int r = f.row + kDr[k], c = f.col + kDc[k];
+    for (const GridStep& move : kGrowSteps) {
+      const int r = f.row + move.dr, c = f.col + move.dc;
       if (r < 0 || c < 0 || r >= labels.rows || c >= labels.cols) continue;
       if (!free_mask.at<std::uint8_t>(r, c)) continue;
-      const double d = f.distance + (k < 4 ? 1.0 : M_SQRT2);
+      const double d = f.distance + (move.diagonal ? M_SQRT2 : 1.0);
       if (d < distance.at<double>(r, c)) {
         distance.at<double>(r, c) = d;
         labels.at<int>(r, c) = label;
@@ -114,10 +125,10 @@ int mergeSmallRooms(cv::Mat& labels, int count, int min_cells) {
     for (int r = 0; r < labels.rows; ++r) {
       for (int c = 0; c < labels.cols; ++c) {
         if (labels.at<int>(r, c) != smallest) continue;
-        const int nr[4] = {r - 1, r + 1, r, r}, nc[4] = {c, c, c - 1, c + 1};
-        for (int k = 0; k < 4; ++k) {
-          if (nr[k] < 0 || nc[k] < 0 || nr[k] >= labels.rows || nc[k] >= labels.cols) continue;
-          const int other = labels.at<int>(nr[k], nc[k]);
+        for (const GridStep& side : kSideSteps) {
+          const int nr = r + side.dr, nc = c + side.dc;
+          if (nr < 0 || nc < 0 || nr >= labels.rows || nc >= labels.cols) continue;
+          const int other = labels.at<int>(nr, nc);
           if (other > 0 && other != smallest) ++shared[other];
         }
       }
