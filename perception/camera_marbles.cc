@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
@@ -152,7 +153,7 @@ void projectCone(const CameraFrame& f, const Ray& n, double beta, double* u, dou
 // twenty-fourth of the contour), so both a whole outline and a short visible arc (an
 // eighth of the contour holds whole triples) get hypotheses on them.
 void contourTriples(std::size_t m, std::vector<ContourTriple>* triples) {
-  constexpr std::size_t kGapDivisors[] = {3, 6, 12, 24};
+  constexpr std::array<std::size_t, 4> kGapDivisors = {3, 6, 12, 24};
   constexpr std::size_t kStarts = 48;
   triples->clear();
   const std::size_t stride = std::max<std::size_t>(1, m / kStarts);
@@ -327,7 +328,7 @@ bool CameraMarbleDetector::bestHypothesis(Cone* best) {
     Cone cone;
     std::size_t count;
   };
-  Candidate top[kRescored];
+  std::array<Candidate, kRescored> top{};
   std::size_t kept = 0;
   contourTriples(m, &triples_);
   for (const ContourTriple& t : triples_) {

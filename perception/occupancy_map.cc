@@ -1,11 +1,13 @@
 #include "perception/occupancy_map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "common/grid_traversal.h"
 
@@ -38,15 +40,18 @@ void OccupancyMap::update(std::size_t cell, double delta) {
 bool OccupancyMap::clipToMap(Vec2& a, Vec2& b) const {
   const Vec2 d = b - a;
   double t0 = 0.0, t1 = 1.0;
-  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-  const double q[4] = {a.x(), config_.width - a.x(), a.y(), config_.height - a.y()};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
+  // One (p, q) pair per side of the map: left, right, bottom, top.
+  const std::array<std::pair<double, double>, 4> sides = {{{-d.x(), a.x()},
+                                                           {d.x(), config_.width - a.x()},
+                                                           {-d.y(), a.y()},
+                                                           {d.y(), config_.height - a.y()}}};
+  for (const auto& [p, q] : sides) {
+    if (p == 0.0) {
+      if (q < 0.0) return false;
       continue;
     }
-    const double r = q[i] / p[i];
-    if (p[i] < 0.0) {
+    const double r = q / p;
+    if (p < 0.0) {
       t0 = std::max(t0, r);
     } else {
       t1 = std::min(t1, r);
