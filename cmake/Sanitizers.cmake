@@ -27,8 +27,8 @@ set(MARBLEBOT_BUS_FUZZ_WORLD bigworld CACHE STRING "world of the bus fuzz stack 
 # MARBLEBOT_ASSERTIONS: the C++ library's own precondition checks (-D_GLIBCXX_ASSERTIONS):
 # an index past the end of a vector, array, span or string, front() of an empty one, or
 # * of an empty optional aborts with the line instead of reading a neighbour's bytes.
-# ASan sees a read past a heap block, not one that lands inside a vector's spare capacity or
-# inside a std::array; these checks see both. On in build-asan (tools/sanitize) and in the
+# ASan sees a read past a whole heap block or stack array, not one that lands in a vector's
+# spare capacity or in the next member of a struct; these checks see both. On in build-asan (tools/sanitize) and in the
 # mutation sampler's build (tools/mutants), off in build/, whose timings the benchmarks
 # report. docs/testing.md, "Sanitizers".
 option(MARBLEBOT_ASSERTIONS "abort on the C++ library's failed preconditions (-D_GLIBCXX_ASSERTIONS)" OFF)
