@@ -290,19 +290,7 @@ bool Mission::nextViewpoint(const Vec2& robot, std::int64_t utime) {
       finishRoom("target coverage reached");
       continue;
     }
-    const int min_cells = minGainCells();
-    int best = -1;
-    double best_score = 0.0;
-    for (std::size_t c = 0; c < views_->candidates.size(); ++c) {
-      if (views_used_[c]) continue;
-      const Viewpoint& v = views_->candidates[c];
-      const int gain = unseenGain(v, seen_);
-      if (gain < min_cells) continue;
-      // Unseen cells per metre of straight-line travel (+2 m, so a near viewpoint with
-      // little to add does not win over a rich one a little farther).
-      const double score = gain / ((v.position - robot).norm() + 2.0);
-      if (score > best_score) best = static_cast<int>(c), best_score = score;
-    }
+    const int best = nextViewpointIndex(*views_, views_used_, seen_, robot, minGainCells());
     if (best < 0) {
       finishRoom("no viewpoint adds more");
       continue;

@@ -62,6 +62,21 @@ int unseenGain(const Viewpoint& view, const SeenGrid& seen) {
       std::count_if(view.sees.begin(), view.sees.end(), [&](int i) { return !seen.seen(i); }));
 }
 
+int nextViewpointIndex(const RoomViews& views, const std::vector<bool>& used, const SeenGrid& seen,
+                       const Vec2& robot, int min_gain) {
+  int best = -1;
+  double best_score = 0.0;
+  for (std::size_t c = 0; c < views.candidates.size(); ++c) {
+    if (used[c]) continue;
+    const Viewpoint& v = views.candidates[c];
+    const int gain = unseenGain(v, seen);
+    if (gain < min_gain) continue;
+    const double score = gain / ((v.position - robot).norm() + 2.0);
+    if (score > best_score) best = static_cast<int>(c), best_score = score;
+  }
+  return best;
+}
+
 std::vector<int> greedyCover(const RoomViews& views, const SeenGrid& seen, double target) {
   std::vector<std::uint8_t> covered(seen.grid().cells().size(), 0);
   std::size_t n_covered = 0;

@@ -43,6 +43,13 @@ RoomViews roomViews(const GridMap& grid, const cv::Mat& clearance, int label,
 // Room cells a viewpoint sees that `seen` has not.
 int unseenGain(const Viewpoint& view, const SeenGrid& seen);
 
+// The viewpoint to drive to next: among the candidates not `used` that add at least
+// `min_gain` unseen cells, the one with the most unseen cells per metre of straight-line
+// travel from `robot`, plus 2 m (so that a near viewpoint with little to add does not win
+// over a rich one a little farther); the first among equals. -1 when none adds enough.
+int nextViewpointIndex(const RoomViews& views, const std::vector<bool>& used, const SeenGrid& seen,
+                       const Vec2& robot, int min_gain);
+
 // Greedy set cover (the classic ln n approximation): candidate indices in the order
 // chosen, each adding the most unseen cells, until `target` of the room's cells is seen
 // or no candidate adds any. `seen` is what was seen before (it is not modified).

@@ -52,6 +52,7 @@ TEST(EventMessage, NegativeCountsAndNonFinitePositionsAreRefused) {
   m = event();
   m.id = 0;
   m.remaining = 0;
+  m.total = 0;  // a building without marbles
   EXPECT_TRUE(eventFromMessage(m));  // zero is a count, not an error
 }
 

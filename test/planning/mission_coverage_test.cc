@@ -127,6 +127,36 @@ TEST(Viewpoints, EachCandidateSeesTheRoomCellsOfItsCastSortedOnce) {
   EXPECT_GT(checked, 20);
 }
 
+std::vector<int> indices(int first, int count) {
+  std::vector<int> out(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) out[static_cast<std::size_t>(k)] = first + k;
+  return out;
+}
+
+// The next viewpoint is the one with the most unseen cells per metre from the robot, plus
+// 2 m. The robot stands at (8, 3) on the open floor; near is 1 m away and sees 30 unseen
+// cells (30 / 3 = 10 a metre), far is 7 m away and sees 60 (60 / 9 = 6.7): near first.
+// Measured from the map's origin instead (near 16.2 m, far 10.8 m), far would win.
+TEST(Viewpoints, TheNextIsTheMostUnseenCellsPerMetreFromTheRobot) {
+  const GridMap grid = open(false);
+  SeenGrid seen(grid);
+  RoomViews views;
+  views.candidates = {{Vec2(7, 3), indices(0, 30)}, {Vec2(1, 3), indices(100, 60)}};
+  const Vec2 robot(8, 3);
+  EXPECT_EQ(nextViewpointIndex(views, {false, false}, seen, robot, 1), 0);
+  EXPECT_EQ(nextViewpointIndex(views, {true, false}, seen, robot, 1), 1) << "near one used";
+  EXPECT_EQ(nextViewpointIndex(views, {false, false}, seen, robot, 31), 1) << "near adds too few";
+  EXPECT_EQ(nextViewpointIndex(views, {false, false}, seen, robot, 61), -1) << "none adds enough";
+  EXPECT_EQ(nextViewpointIndex(views, {false, true}, seen, robot, 31), -1);
+  // What is seen already does not count: with 20 of near's cells seen it adds 10 (10 / 3 a
+  // metre), and far wins.
+  for (int i = 0; i < 20; ++i) seen.markSeen(i);
+  EXPECT_EQ(nextViewpointIndex(views, {false, false}, seen, robot, 1), 1);
+  // Between equals, the first.
+  views.candidates = {{Vec2(8, 4), indices(200, 10)}, {Vec2(8, 2), indices(300, 10)}};
+  EXPECT_EQ(nextViewpointIndex(views, {false, false}, seen, robot, 1), 0);
+}
+
 TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
   for (const char* name : {"smallworld", "fiveroom", "bigworld"}) {
     const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/" + name + ".yaml");

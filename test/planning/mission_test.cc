@@ -285,6 +285,26 @@ TEST_F(SmallWorld, DivertsToASeenMarbleCollectsItAndResumes) {
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u) << "the search went on after the marble";
 }
 
+// A marble in sight comes first: the step that first sees it drops the room's waypoint the
+// robot was following and heads for the marble. Sighted on the sixth tick of the search.
+TEST_F(SmallWorld, AMarbleInSightReplacesTheWaypointAtOnce) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 marble(-2.0, -3.0);
+  int searching = 0;
+  std::size_t sighted_at = 0;  // the index of the first step that saw it
+  const Trace run = drive(mission, world.robot_start, 200, [&](std::int64_t utime, const Pose2D&) {
+    if (sighted_at == 0 && mission.status().state == "searching" && ++searching > 5)
+      sighted_at = static_cast<std::size_t>(utime / kTick);
+    if (sighted_at > 0) mission.onMarbles(utime, {{7, marble}});
+  });
+  ASSERT_GT(sighted_at, 0u);
+  ASSERT_GT(run.steps.size(), sighted_at);
+  const MissionStep& before = run.steps[sighted_at - 1];
+  EXPECT_EQ(before.status.state, "searching");
+  EXPECT_EQ(before.goal.kind, GoalKind::kWaypoint);
+  EXPECT_EQ(run.steps[sighted_at].status.state, "collecting");
+}
+
 TEST_F(SmallWorld, AMarbleTheRobotStandsOnIsAPhantomGivenUpAtOnce) {
   // Fusion keeps reporting a marble where there is none: the robot drives onto the spot
   // and nothing is collected. It is given up there, not after the replans of a stuck

@@ -186,6 +186,21 @@ TEST(PathFollower, ACarrotWithinThePassToleranceMovesOn) {
   const Vec2 robot(3.6, 0.3);
   const auto s = follower.step(robot);
   EXPECT_GT((s.waypoint - robot).norm(), 1.0) << s.waypoint.transpose();
+  // On by whole lookaheads: progress 3.6, the carrot at 5.6 m ((3.0, 0.6), 0.67 m from the
+  // robot) moves on to 7.6 m along the path, (1.0, 0.6).
+  EXPECT_NEAR((s.waypoint - Vec2(1.0, 0.6)).norm(), 0.0, 1e-9) << s.waypoint.transpose();
+}
+
+// A carrot exactly at the path's end is the final one: the goal's tolerance, not the pass
+// tolerance (8 m + 2 m of lookahead on a 10 m path, exact in doubles).
+TEST(PathFollower, ACarrotAtTheEndIsFinal) {
+  PathFollower follower({{0, 0}, {10, 0}}, {2.0, 1.5, 0.3, 1.0});
+  const auto s = follower.step({8.0, 0.0});
+  EXPECT_TRUE(s.final);
+  EXPECT_EQ(s.waypoint, Vec2(10, 0));
+  EXPECT_DOUBLE_EQ(s.tolerance, 0.3);
+  PathFollower short_of_it({{0, 0}, {10, 0}}, {2.0, 1.5, 0.3, 1.0});
+  EXPECT_FALSE(short_of_it.step({7.5, 0.0}).final);
 }
 
 // Least clearance along a-b, sampled every 1 cm.
