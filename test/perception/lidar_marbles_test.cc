@@ -82,6 +82,24 @@ TEST(LidarMarbles, AFlankOnlyArcFailsTheCurvatureTest) {
   EXPECT_EQ(explainArc(points, sensor, LidarMarbleConfig{}), "curves away");
 }
 
+// Test 4, a circle must explain the points significantly better than a line: a short arc
+// (±0.45 rad of the section circle, 8 points, 3 m ahead) whose points sit alternately 2 cm
+// outside and inside it, judged at σ = 3 cm. The circle's SSE is 3.4 σ² (RMS 1.95 cm), the
+// line's 6.1 σ² (2.62 cm): the line is worse by 2.7 σ², under line_chi2 (5), so no marble.
+TEST(LidarMarbles, AShallowNoisyArcThatALineFitsNearlyAsWellIsNoMarble) {
+  const Vec2 sensor(0.2, 0.0), centre = sensor + Vec2(3.0, 0.0);
+  LidarMarbleConfig config;
+  config.noise_sigma = 0.03;
+  std::vector<Vec2> points;
+  for (int k = 0; k < 8; ++k) {
+    const double a = std::numbers::pi + 0.45 * (k - 3.5) / 3.5;
+    const double r = kSection + (k % 2 == 0 ? 0.02 : -0.02);
+    points.push_back(centre + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  EXPECT_EQ(explainArc(points, sensor, config).rfind("line fits nearly as well", 0), 0u)
+      << explainArc(points, sensor, config);
+}
+
 TEST(LidarMarbles, WorldFrameFromPose) {
   const Pose2D pose{3.0, -2.0, 1.0};
   const Vec2 centre = toParent(pose, Vec2(3.0, -1.0));
