@@ -28,9 +28,10 @@ set(MARBLEBOT_BUS_FUZZ_WORLD bigworld CACHE STRING "world of the bus fuzz stack 
 # an index past the end of a vector, array, span or string, front() of an empty one, or
 # * of an empty optional aborts with the line instead of reading a neighbour's bytes.
 # ASan sees a read past a whole heap block or stack array, not one that lands in a vector's
-# spare capacity or in the next member of a struct; these checks see both. On in build-asan (tools/sanitize) and in the
-# mutation sampler's build (tools/mutants), off in build/, whose timings the benchmarks
-# report. docs/testing.md, "Sanitizers".
+# spare capacity or in the next member of a struct; these checks see both. On in both
+# sanitizer trees (build-asan, build-tsan: tools/sanitize) and in the mutation sampler's
+# build (tools/mutants), off in build/, whose timings the benchmarks report.
+# docs/testing.md, "Sanitizers".
 option(MARBLEBOT_ASSERTIONS "abort on the C++ library's failed preconditions (-D_GLIBCXX_ASSERTIONS)" OFF)
 if(MARBLEBOT_ASSERTIONS)
   add_compile_definitions(_GLIBCXX_ASSERTIONS)
