@@ -164,12 +164,11 @@ TEST(CameraTest, MarblePartlyBehindAWallEdgeIsCut) {
   EXPECT_EQ(c.u_min, w.u_min);
 }
 
-// Renders `marble` from `robot` in the open, the walls of `walled` without it, and both, and
+// Renders `marble` from `robot` in `open`, the walls of `walled` without it, and both, and
 // checks each pixel of the third against the first two: the marble shows exactly where the
 // sphere is nearer than the walls' background. Returns {pixels shown, pixels in the open}.
-std::pair<int, int> expectMarbleShownWhereNearer(const GridMap& walled, const SceneMarble& marble,
-                                                 const Pose2D& robot) {
-  const GridMap open = openWorld();
+std::pair<int, int> expectMarbleShownWhereNearer(const GridMap& open, const GridMap& walled,
+                                                 const SceneMarble& marble, const Pose2D& robot) {
   const CameraConfig config;
   RgbImage image;
   CameraTruth alone, background, both;
@@ -197,12 +196,13 @@ std::pair<int, int> expectMarbleShownWhereNearer(const GridMap& walled, const Sc
 // a third of a pixel a step, from all of it hidden to none.
 TEST(CameraTest, AMarbleShowsWhereverItIsNearerThanTheWalls) {
   const GridMap walled = openWorld([](double x, double y) { return x > 2.0 && x < 2.3 && y > 0; });
+  const GridMap open = openWorld();
   int partly_hidden = 0;
   for (int step = -100; step <= 100; ++step) {
     Pose2D robot = cameraAtOrigin(CameraConfig{});
     robot.y = 0.004 * step;
     const auto [shown, in_the_open] =
-        expectMarbleShownWhereNearer(walled, {1, Vec2(5.0, 0.0), 0.5}, robot);
+        expectMarbleShownWhereNearer(open, walled, {1, Vec2(5.0, 0.0), 0.5}, robot);
     partly_hidden += shown > 0 && shown < in_the_open;
   }
   EXPECT_GT(partly_hidden, 50);  // the sweep crossed the marble
@@ -215,6 +215,7 @@ TEST(CameraTest, AMarbleShowsWhereverItIsNearerThanTheWalls) {
 TEST(CameraTest, AMarbleCutByTheImageEdgeShowsInTheLastColumn) {
   const GridMap walled =
       openWorld([](double x, double y) { return x > 1.5 && x < 1.8 && y > -0.8; });
+  const GridMap open = openWorld();
   const CameraConfig config;
   const double a = -(config.width - 1 - config.cx()) / config.fx();  // column 319's ray
   const double angle = std::atan(a);
@@ -223,7 +224,7 @@ TEST(CameraTest, AMarbleCutByTheImageEdgeShowsInTheLastColumn) {
     Pose2D robot = cameraAtOrigin(config);
     robot.y = 0.050 + 0.0005 * step;
     const SceneMarble marble{1, Vec2(5.0 * std::cos(angle), robot.y + 5.0 * std::sin(angle)), 0.5};
-    const auto [shown, in_the_open] = expectMarbleShownWhereNearer(walled, marble, robot);
+    const auto [shown, in_the_open] = expectMarbleShownWhereNearer(open, walled, marble, robot);
     last_column_only += shown > 0 && shown < 0.1 * in_the_open;
   }
   EXPECT_GT(last_column_only, 0);
