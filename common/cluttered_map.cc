@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/grid_steps.h"
 #include "common/rng.h"
 
 namespace marblebot {
@@ -497,7 +498,6 @@ void Generator::roughenEdges() {
   // Two rounds of bumps (free cells next to a wall become wall) and dents (a wall cell
   // next to free space becomes free where the wall is thick enough to keep no hole),
   // then a fringe of unknown cells: what a scan-matched map's wall edges look like.
-  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
   auto pass = [&](double bump, double dent, double fringe) {
     const cv::Mat snap = image_.clone();
     for (int y = 1; y + 1 < snap.rows; ++y) {
@@ -505,7 +505,8 @@ void Generator::roughenEdges() {
         const std::uint8_t v = snap.at<std::uint8_t>(y, x);
         if (v == kSlamFree) {
           bool by_wall = false;
-          for (int k = 0; k < 4; ++k) by_wall |= snap.at<std::uint8_t>(y + dy[k], x + dx[k]) == 0;
+          for (const GridStep& side : kSideSteps)
+            by_wall |= snap.at<std::uint8_t>(y + side.dr, x + side.dc) == 0;
           if (!by_wall) continue;
           const double r = uniform01(rng_);
           if (r < bump * p_.ragged) {
@@ -514,12 +515,12 @@ void Generator::roughenEdges() {
             image_.at<std::uint8_t>(y, x) = kSlamUnknown;
           }
         } else if (v == kSlamOccupied) {
-          for (int k = 0; k < 4; ++k) {
-            const int fx = x + dx[k], fy = y + dy[k], bx = x - dx[k], by = y - dy[k];
+          for (const GridStep& side : kSideSteps) {
+            const int fx = x + side.dc, fy = y + side.dr, bx = x - side.dc, by = y - side.dr;
             if (snap.at<std::uint8_t>(fy, fx) != kSlamFree) continue;
             const bool thick = bx > 0 && by > 0 && bx + 1 < snap.cols && by + 1 < snap.rows &&
                                snap.at<std::uint8_t>(by, bx) == kSlamOccupied &&
-                               snap.at<std::uint8_t>(by - dy[k], bx - dx[k]) == kSlamOccupied;
+                               snap.at<std::uint8_t>(by - side.dr, bx - side.dc) == kSlamOccupied;
             if (thick && uniform01(rng_) < dent * p_.ragged)
               image_.at<std::uint8_t>(y, x) = kSlamFree;
             break;

@@ -1,7 +1,8 @@
 // The steps from a grid cell to its neighbours, as column and row offsets (rows counted
 // down, image order). The searches over grids (A*, the roadmap's flood fills, the oracle,
-// room segmentation) take them from here rather than from parallel arrays of offsets and an
-// index loop, so a step past the last neighbour cannot be written.
+// room segmentation) and the cluttered maps' ragged wall edges take them from here rather
+// than from parallel arrays of offsets and an index loop, so a step past the last neighbour
+// cannot be written.
 #pragma once
 
 #include <array>
