@@ -213,6 +213,10 @@ Segmentation segmentRooms(const GridMap& grid, const SegmentationParams& params)
   SeedSet seeds = bestSeeds(clearance, cell_area, params);
   out.threshold = seeds.threshold;
   out.seeds = seeds.count;
+  // The seeds come from the floor with furniture seen through: a pillar inside a seed is
+  // not floor, and keeps label 0 as every non-free cell does.
+  seeds.labels.setTo(0, free_mask == 0);
+  out.seed_labels = seeds.labels.clone();
   out.labels = seeds.labels;
   if (seeds.count == 0) {
     out.labels = cv::Mat(grid.height(), grid.width(), CV_32S, cv::Scalar(0));

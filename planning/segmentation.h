@@ -45,6 +45,7 @@ struct Segmentation {
   int rooms = 0;           // labels are 1..rooms, each non-empty
   double threshold = 0.0;  // m, the winning distance threshold
   int seeds = 0;           // seeds counted at that threshold
+  cv::Mat seed_labels;     // CV_32S: those seeds, 1..seeds, before they were grown (0 elsewhere)
 };
 
 // Segments the free cells (Cell::kFree) of a grid; unknown counts as wall. Free cells that
