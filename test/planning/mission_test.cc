@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
 
 #include "common/clearance.h"
@@ -18,6 +21,10 @@ namespace marblebot::planning {
 namespace {
 
 constexpr std::int64_t kTick = 100'000;  // µs
+
+std::int64_t micros(double seconds) {
+  return static_cast<std::int64_t>(std::llround(seconds * 1e6));
+}
 
 bool anyLine(const std::vector<std::string>& log, const std::string& words) {
   return std::any_of(log.begin(), log.end(),
@@ -123,6 +130,14 @@ TEST_F(SmallWorld, SearchesEveryRoomAndEnds) {
   }
   EXPECT_TRUE(anyLine(run.log, "room order (nearest, no ROOM_PLAN): 1 2")) << run.log.front();
   EXPECT_TRUE(run.steps.back().goal.kind == GoalKind::kNone) << "stops at the end";
+  // Every tick between the first and the end has a goal: reaching a viewpoint, or passing
+  // one seen on the way, hands over to the next target in the same tick (control would stop
+  // the robot on a tick without one).
+  for (std::size_t k = 0; k + 1 < run.steps.size(); ++k) {
+    const MissionStep& s = run.steps[k];
+    if (s.status.state == "waiting") continue;
+    ASSERT_NE(s.goal.kind, GoalKind::kNone) << "tick " << k << " (" << s.status.state << ")";
+  }
 }
 
 // Without a ROOM_PLAN the rooms go nearest first by path length on the map, each from the
@@ -372,6 +387,78 @@ TEST_F(SmallWorld, ACandidateThatLeavesMarblesIsForgottenAndTheSearchGoesOn) {
   for (const MissionStep& s : run.steps) EXPECT_NE(s.goal.kind, GoalKind::kMarble);
   EXPECT_EQ(mission.status().state, "done");
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
+}
+
+// A world with no marbles at all: the simulator's first count (0 collected, 0 remaining)
+// ends the mission, as a last collection would.
+TEST_F(SmallWorld, AWorldWithoutMarblesEndsOnTheSimulatorsFirstCount) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  mission.step(0, world.robot_start);
+  mission.onSimCount(0, 0);
+  EXPECT_TRUE(mission.ended());
+  EXPECT_EQ(mission.status().end_reason, "all_collected");
+  EXPECT_EQ(mission.status().marbles_collected, 0);
+}
+
+// A sighting with either coordinate not finite is no position: ignored, not chased.
+TEST_F(SmallWorld, ASightingWithACoordinateNotFiniteIsIgnored) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec2& bad : {Vec2(-2.0, nan), Vec2(nan, -3.0), Vec2(-2.0, HUGE_VAL)}) {
+    Mission mission(rooms, *planner, MissionConfig{});
+    const Trace run =
+        drive(mission, world.robot_start, 300, [&](std::int64_t utime, const Pose2D&) {
+          mission.onMarbles(utime, {{7, bad}});
+        });
+    EXPECT_FALSE(anyLine(run.log, "marble 7")) << bad.transpose();
+    for (const MissionStep& s : run.steps) ASSERT_NE(s.status.state, "collecting");
+  }
+}
+
+// A marble whose approach got stuck is not proof it cannot be reached: it is left for
+// marble_retry seconds, during which the search goes on, and then tried again; the second
+// stuck approach gives it up. The robot never moves, so every approach gets stuck.
+TEST_F(SmallWorld, AStuckMarbleIsLeftForTheRetryTimeThenTriedAgain) {
+  MissionConfig config;
+  config.blocked_time = 1.0;
+  config.max_replans = 1;
+  config.marble_retry = 8.0;
+  Mission mission(rooms, *planner, config);
+  const Vec2 marble(-2.0, -3.0);
+  const Trace run = drive(
+      mission, world.robot_start, 100000,
+      [&](std::int64_t utime, const Pose2D&) {
+        mission.onMarbles(utime, {{7, marble}});
+      },
+      true);
+  std::optional<std::size_t> left, retried, given_up;
+  for (std::size_t k = 0; k < run.steps.size(); ++k) {
+    const MissionStep& s = run.steps[k];
+    if (!left && anyLine(s.log, "marble 7: no progress for 1.0 s after 1 replans: left for 8 s"))
+      left = k;
+    if (left && !retried && k > *left && s.status.state == "collecting") retried = k;
+    if (!given_up && anyLine(s.log, "marble 7: no progress for 1.0 s after 1 replans: given up"))
+      given_up = k;
+  }
+  ASSERT_TRUE(left.has_value());
+  ASSERT_TRUE(retried.has_value()) << "tried again";
+  ASSERT_TRUE(given_up.has_value());
+  // Chased again on the first tick of the retry time's end, and searched meanwhile.
+  EXPECT_EQ((*retried - *left) * kTick, micros(8.0));
+  EXPECT_EQ(run.steps[*left + 1].status.state, "searching");
+  EXPECT_GT(*given_up, *retried);
+}
+
+// A room no viewpoint adds enough to (min_gain beyond any) is searched as far as it can
+// be, not given up: only a room whose viewpoints were all out of reach is given up.
+TEST_F(SmallWorld, ARoomNoViewpointAddsToIsSearchedNotGivenUp) {
+  MissionConfig config;
+  config.min_gain = 1.5;  // no viewpoint sees more than the whole room
+  Mission mission(rooms, *planner, config);
+  const Trace run = drive(mission, world.robot_start, 2000);
+  ASSERT_TRUE(mission.ended());
+  EXPECT_TRUE(mission.status().rooms_given_up.empty());
+  EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
+  EXPECT_TRUE(anyLine(run.log, "(no viewpoint adds more)"));
 }
 
 TEST_F(SmallWorld, EndsWhenTheSimulatorReportsNoneRemaining) {
