@@ -180,9 +180,26 @@ TEST_F(SmallWorld, LookingAheadChangesNothing) {
   const auto run = [&](bool ahead, Mission& mission) {
     bool collected = false;
     return drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D& p) {
-      if (ahead) {
-        const bool other = (utime / kTick) % 7 == 3;
-        mission.lookAhead(utime, other ? Pose2D{p.x + 0.5, p.y, p.theta + 1.0} : p);
+      if (ahead) {  // mostly the pose the step gets; some ticks another in one field only
+        Pose2D q = p;
+        std::int64_t t = utime;
+        switch ((utime / kTick) % 9) {
+          case 2:
+            q.x += 0.5;
+            break;
+          case 4:
+            q.y += 0.5;
+            break;
+          case 6:
+            q.theta += 1.0;
+            break;
+          case 8:
+            t += 1;
+            break;
+          default:
+            break;
+        }
+        mission.lookAhead(t, q);
       }
       if (collected) return;
       if ((Vec2(p.x, p.y) - marble).norm() < 0.8) {
@@ -391,6 +408,24 @@ TEST_F(SmallWorld, ACandidateThatLeavesMarblesIsForgottenAndTheSearchGoesOn) {
 
 // A world with no marbles at all: the simulator's first count (0 collected, 0 remaining)
 // ends the mission, as a last collection would.
+// A collection marks the marble it was near, whatever its id (0 is an id like any other):
+// still in MARBLES for a tick or two after (fusion lags), it is not chased again.
+TEST_F(SmallWorld, ACollectedMarbleIsNotChasedAgainWhileMarblesStillHasIt) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  const Vec2 marble(-2.0, -3.0);
+  for (int k = 0; k < 20; ++k) {
+    mission.onMarbles(k * kTick, {{0, marble}});
+    mission.step(k * kTick, world.robot_start);
+  }
+  ASSERT_EQ(mission.status().state, "collecting");
+  mission.onCollected(marble, 3);
+  mission.onMarbles(20 * kTick, {{0, marble}});
+  const MissionStep s = mission.step(20 * kTick, world.robot_start);
+  EXPECT_TRUE(anyLine(s.log, "marble collected at (-2.00, -3.00) (marble 0), 3 remaining"));
+  EXPECT_EQ(s.status.state, "searching");
+  EXPECT_NE(s.goal.target_id, 0);
+}
+
 TEST_F(SmallWorld, AWorldWithoutMarblesEndsOnTheSimulatorsFirstCount) {
   Mission mission(rooms, *planner, MissionConfig{});
   mission.step(0, world.robot_start);
