@@ -203,6 +203,22 @@ TEST(PathFollower, ACarrotAtTheEndIsFinal) {
   EXPECT_FALSE(short_of_it.step({7.5, 0.0}).final);
 }
 
+// The bounds, exact in doubles: a robot exactly off_path_limit from the path is still on
+// it, and a carrot exactly the pass tolerance from the robot is far enough (it stays).
+TEST(PathFollower, ExactlyAtTheLimitsIsStillOnThePathAndFarEnough) {
+  PathFollower follower({{0, 0}, {10, 0}}, {2.0, 1.5, 0.3, 1.0});
+  follower.step({3.0, 1.5});
+  EXPECT_FALSE(follower.offPath());
+  follower.step({3.0, 1.5 + 1e-9});
+  EXPECT_TRUE(follower.offPath());
+  // Lookahead 1 m: from (1, 0) the carrot at (2, 0) is exactly 1 m away.
+  PathFollower near({{0, 0}, {2, 0}, {2, 5}}, {1.0, 1.5, 0.3, 1.0});
+  EXPECT_EQ(near.step({1.0, 0.0}).waypoint, Vec2(2, 0));
+  PathFollower nearer({{0, 0}, {2, 0}, {2, 5}}, {1.0, 1.5, 0.3, 1.0});
+  EXPECT_NEAR((nearer.step({1.0 + 1e-9, 0.0}).waypoint - Vec2(2, 1)).norm(), 0.0, 1e-6)
+      << "within it: moved on";
+}
+
 // Least clearance along a-b, sampled every 1 cm.
 double lineClearance(const PathPlanner& planner, const Vec2& a, const Vec2& b) {
   double least = 1e9;
