@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "synthetic.h"
 
@@ -296,6 +298,36 @@ TEST(LidarMarbles, AnOpenBeamThroughTheCircleRejectsIt) {
   EXPECT_TRUE(detectLidarMarbles(segments, scan.mount, Pose2D{}, config, across).empty());
 }
 
+// A beam that enters the circle and returns from inside it, behind the arc's front but in
+// front of its far side, saw through it as surely as one that returns from beyond: the
+// depth that counts is where the ray enters the circle. A lone return on the ray through
+// the centre, as a segment of its own: 0.2 m past the entry rejects the arc; at the entry
+// (on the circle's front, where the marble's own beam would return) it does not.
+TEST(LidarMarbles, AReturnFromInsideTheCircleIsALookThrough) {
+  const Vec2 centre(3.0, 0.5);
+  SyntheticWorld world{{}, {{centre, kSection}}};
+  const Scan scan = makeScan(world, Pose2D{});
+  LidarMarbleConfig config;
+  config.noise_sigma = 0.005;
+  const auto marble = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+  ASSERT_EQ(detectLidarMarbles(marble, scan.mount, Pose2D{}, config).size(), 1u);
+  const Vec2 to_centre = centre - scan.mount;
+  const Vec2 ray = to_centre.normalized();
+  const double entry = to_centre.norm() - kSection;
+  for (const auto& [depth, found] : {std::pair{entry + 0.2, 0u}, std::pair{entry, 1u}}) {
+    auto segments = marble;
+    ScanPoint p;
+    p.beam = 999;
+    p.range = depth;
+    p.angle = std::atan2(ray.y(), ray.x());
+    p.robot = scan.mount + depth * ray;
+    p.world = p.robot;
+    segments.push_back({p});
+    EXPECT_EQ(detectLidarMarbles(segments, scan.mount, Pose2D{}, config).size(), found)
+        << "a return " << depth - entry << " m past the entry";
+  }
+}
+
 // The corner detections on bigworld's tuning seeds: a 0.2 m thick wall ending at x = 1,
 // a marble resting just beyond its end, seen from below so that the wall's face (y = 3) and
 // the marble are one segment. A window of four face points and the marble's first point
@@ -329,6 +361,39 @@ TEST(LidarMarbles, TwoMarblesSideBySide) {
   SyntheticWorld world{{}, {{a, kSection}, {b, kSection}}};
   const auto found = detect(world, Pose2D{});
   ASSERT_EQ(found.size(), 2u);
+}
+
+// Two touching marbles one behind the other's flank, 2–7 m away and turned about their
+// contact: one segment where the first arc ends and the second begins, sharing a beam or
+// two. The search goes on from the first arc's last beams, so the second is found however
+// few beams it has beyond them.
+TEST(LidarMarbles, TouchingMarblesInOneSegmentAreBothFound) {
+  int pairs = 0, missed = 0;
+  for (double d = 2.0; d <= 7.0; d += 0.5) {
+    for (double turn = 0.0; turn < 1.2; turn += 0.3) {
+      const Vec2 a(d, 0.0);
+      const Vec2 b = a + 2.0 * kSection * Vec2(std::sin(turn), -std::cos(turn));
+      SyntheticWorld world{{}, {{a, kSection}, {b, kSection}}};
+      const Scan scan = makeScan(world, Pose2D{});
+      const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+      if (segments.size() != 1) continue;  // a range jump at the contact: two segments
+      // Only pairs that show each marble to enough beams (the hidden one's flank can be
+      // too little for any detector).
+      auto beams_on = [&](const Vec2& centre) {
+        return std::count_if(segments[0].begin(), segments[0].end(), [&](const ScanPoint& p) {
+          return std::abs((p.robot - centre).norm() - kSection) < 1e-6;
+        });
+      };
+      if (beams_on(a) < 6 || beams_on(b) < 6) continue;
+      ++pairs;
+      LidarMarbleConfig config;
+      config.noise_sigma = 0.005;
+      const auto found = detectLidarMarbles(segments, scan.mount, Pose2D{}, config);
+      if (found.size() != 2) ++missed;
+    }
+  }
+  EXPECT_GE(pairs, 20);
+  EXPECT_EQ(missed, 0) << "of " << pairs;
 }
 
 // A window that takes in a beam or two of a touching wall or marble is refitted on the
