@@ -281,13 +281,22 @@ TEST(LidarMarbles, ContextOnBothSidesOfABlockCornerRejectsIt) {
 // A marble stops every beam that crosses it: a beam with no return through the middle of
 // the arc's circle (a wall end seen against open space fitted by a circle) rejects it; an
 // open beam beside the circle, or grazing its edge, does not.
+// One marble in the open at (3, 0.5), exact ranges, judged at σ = 5 mm: the look-through
+// tests' sweep.
+struct LoneMarble {
+  Vec2 centre{3.0, 0.5};
+  Scan scan = makeScan(SyntheticWorld{{}, {{centre, kSection}}}, Pose2D{});
+  std::vector<Segment> segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+  LidarMarbleConfig config = [] {
+    LidarMarbleConfig c;
+    c.noise_sigma = 0.005;
+    return c;
+  }();
+};
+
 TEST(LidarMarbles, AnOpenBeamThroughTheCircleRejectsIt) {
-  const Vec2 centre(3.0, 0.5);
-  SyntheticWorld world{{}, {{centre, kSection}}};
-  const Scan scan = makeScan(world, Pose2D{});
-  LidarMarbleConfig config;
-  config.noise_sigma = 0.005;
-  const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+  const LoneMarble lone;
+  const auto& [centre, scan, segments, config] = lone;
   const Vec2 to_centre = centre - scan.mount;
   const double through = std::atan2(to_centre.y(), to_centre.x());
   const double edge = through + std::asin((kSection - 0.01) / to_centre.norm());
@@ -304,12 +313,8 @@ TEST(LidarMarbles, AnOpenBeamThroughTheCircleRejectsIt) {
 // the centre, as a segment of its own: 0.2 m past the entry rejects the arc; at the entry
 // (on the circle's front, where the marble's own beam would return) it does not.
 TEST(LidarMarbles, AReturnFromInsideTheCircleIsALookThrough) {
-  const Vec2 centre(3.0, 0.5);
-  SyntheticWorld world{{}, {{centre, kSection}}};
-  const Scan scan = makeScan(world, Pose2D{});
-  LidarMarbleConfig config;
-  config.noise_sigma = 0.005;
-  const auto marble = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+  const LoneMarble lone;
+  const auto& [centre, scan, marble, config] = lone;
   ASSERT_EQ(detectLidarMarbles(marble, scan.mount, Pose2D{}, config).size(), 1u);
   const Vec2 to_centre = centre - scan.mount;
   const Vec2 ray = to_centre.normalized();
