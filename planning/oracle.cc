@@ -158,7 +158,9 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
     if (s.closed[i]) continue;
     const Vec2 ci = centre(i);
     // Lazy Theta*'s SetVertex: the parent was assumed visible; if not, take the best
-    // closed grid neighbour instead.
+    // closed grid neighbour instead. Not a diagonal one across the corner of a blocked cell:
+    // that step is no line of sight (lineOfSight), and a path through it would squeeze
+    // between two blocked cells (found by OracleProperties).
     if (i != source_cell && !lineOfSight(pos(s.parent[i]), ci)) {
       double best = kInf;
       for (const GridStep& move : kEightSteps) {
@@ -167,6 +169,7 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
         if (c < 0 || r < 0 || c >= w_ || r >= h_) continue;
         const int j = index(c, r);
         if (!s.closed[j]) continue;
+        if (move.diagonal && (!free_[index(c, i / w_)] || !free_[index(i % w_, r)])) continue;
         const double cost = s.g[j] + (centre(j) - ci).norm();
         if (cost < best) {
           best = cost;
@@ -185,6 +188,9 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
       if (c < 0 || r < 0 || c >= w_ || r >= h_) continue;
       const int j = index(c, r);
       if (!free_[j] || s.closed[j]) continue;
+      // The grid step i -> j must itself be a line of sight, so that SetVertex above can
+      // always fall back on the cell that reached j.
+      if (move.diagonal && (!free_[index(c, i / w_)] || !free_[index(i % w_, r)])) continue;
       const double cost = s.g[p] + (pp - centre(j)).norm();
       if (cost < s.g[j]) {
         s.g[j] = cost;
@@ -210,18 +216,29 @@ std::vector<std::optional<double>> Oracle::lengthsFrom(const Vec2& source,
   if (cells.empty()) return out;
   const Vec2* goal = targets.size() == 1 ? &targets.front() : nullptr;
   const Search s = run(source, *sc, cells, goal);
-  const auto pos = [&](int i) { return i == s.source ? source : centre(i); };
   for (std::size_t k = 0; k < targets.size(); ++k) {
     if (!tc[k] || !s.closed[*tc[k]]) continue;
     const int t = *tc[k];
-    // End on the exact target: from the cell's parent when it sees the point, else via
-    // the cell centre (the target was snapped, or sits in a cell its parent only clips).
-    const int p = s.parent[t];
-    const double via_parent =
-        lineOfSight(pos(p), targets[k]) ? s.g[p] + (pos(p) - targets[k]).norm() : kInf;
-    out[k] = std::min(via_parent, s.g[t] + (centre(t) - targets[k]).norm());
+    // A target in sight of the source is reached straight: the search's parents run through
+    // cell centres, a few micrometres off the line (OracleProperties).
+    if (lineOfSight(source, targets[k])) {
+      out[k] = (targets[k] - source).norm();
+      continue;
+    }
+    out[k] = endOnTarget(s, source, t, targets[k]).length;
   }
   return out;
+}
+
+Oracle::TargetEnd Oracle::endOnTarget(const Search& s, const Vec2& source, int t,
+                                      const Vec2& target) const {
+  // End on the exact target: from the cell's parent when it sees the point, else via the
+  // cell centre (the target was snapped, or sits in a cell its parent only clips).
+  const int p = s.parent[t];
+  const Vec2 from = p == s.source ? source : centre(p);
+  const double via_parent = lineOfSight(from, target) ? s.g[p] + (from - target).norm() : kInf;
+  const double via_centre = s.g[t] + (centre(t) - target).norm();
+  return via_parent <= via_centre ? TargetEnd{via_parent, false} : TargetEnd{via_centre, true};
 }
 
 std::optional<double> Oracle::length(const Vec2& a, const Vec2& b) const {
@@ -232,9 +249,11 @@ std::vector<Vec2> Oracle::path(const Vec2& a, const Vec2& b) const {
   const auto sc = cellOf(a);
   const auto tc = cellOf(b);
   if (!sc || !tc) return {};
+  if (lineOfSight(a, b)) return {a, b};  // as lengthsFrom: in sight, straight
   const Search s = run(a, *sc, {*tc}, &b);
   if (!s.closed[*tc]) return {};
   std::vector<Vec2> out{b};
+  if (endOnTarget(s, a, *tc, b).via_centre) out.push_back(centre(*tc));
   for (int i = s.parent[*tc]; i != s.source; i = s.parent[i]) out.push_back(centre(i));
   out.push_back(a);
   std::reverse(out.begin(), out.end());

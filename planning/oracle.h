@@ -51,6 +51,13 @@ class Oracle {
   // Lazy Theta* from `source`; stops when every cell in `stop_at` is closed (all if empty).
   Search run(const Vec2& source, int source_cell, const std::vector<int>& stop_at,
              const Vec2* heuristic_goal) const;
+  // How a search reaches the exact target in its closed cell t: the path's length, and
+  // whether its last leg leaves from t's centre rather than from t's parent.
+  struct TargetEnd {
+    double length;
+    bool via_centre;
+  };
+  TargetEnd endOnTarget(const Search& s, const Vec2& source, int t, const Vec2& target) const;
 
   OracleConfig config_;
   double res_ = 0.1;

@@ -18,6 +18,6 @@ endif()
 # scans ray-cast by the simulator's ray casting.
 if(TARGET marblebot_planning AND TARGET marblebot_sim_sensors)
   marblebot_test(planning_planners_test
-    SOURCES path_planner_test.cc path_follower_properties_test.cc astar_properties_test.cc oracle_test.cc tangent_bug_test.cc
+    SOURCES path_planner_test.cc path_follower_properties_test.cc astar_properties_test.cc oracle_test.cc oracle_properties_test.cc tangent_bug_test.cc
     DEPS marblebot_planning marblebot_sim_sensors)
 endif()
