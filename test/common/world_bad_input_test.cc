@@ -98,6 +98,25 @@ TEST_F(BadWorld, NegativeMarbleRadius) {
   testing::expectInputError(loadError(bad), bad, "marbles.radius", "must be > 0");
 }
 
+// Each colour component is checked on its own: one out of 0..255 on either side is refused,
+// the bounds themselves are accepted.
+TEST_F(BadWorld, AMarbleColourComponentOutOf0To255) {
+  writeValidWorld();
+  for (const char* colour : {"[300, 0, 0]", "[0, -1, 0]", "[0, 0, 256]"}) {
+    const auto bad =
+        writeText("colour.yaml", std::string("image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                                             "robot: {start: [1, 1, 0]}\nmarbles: {colour: ") +
+                                     colour + "}\n");
+    testing::expectInputError(loadError(bad), bad, "marbles.colour",
+                              "components must be in 0..255");
+  }
+  const auto good = writeText(
+      "colour.yaml",
+      "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+      "robot: {start: [1, 1, 0]}\nmarbles: {count: 1, radius: 0.2, colour: [0, 255, 128]}\n");
+  EXPECT_EQ(loadWorld(good).marbles.colour[1], 255);
+}
+
 TEST_F(BadWorld, MoreMarblesThanFit) {
   writeValidWorld();
   // Two rooms of 1.9 x 1.8 m hold only a handful of 0.4 m marbles.

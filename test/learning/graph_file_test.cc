@@ -64,6 +64,8 @@ TEST(GraphFile, BadInputNamesTheFileAndField) {
   EXPECT_EQ(with([](auto& j) { j["p"]["4"] = 0.1; }),
             "g.json: edges: disconnected: room 4 cannot be reached from the start room 3");
   EXPECT_EQ(with([](auto& j) { j["p"]["x"] = 0.1; }), "g.json: p.x: not a room label");
+  EXPECT_EQ(with([](auto& j) { j["p"]["4x"] = 0.1; }), "g.json: p.4x: not a room label")
+      << "a label that only starts with a number";
   EXPECT_EQ(with([](auto& j) { j["p"]["1"] = "a"; }), "g.json: p.1: not a number");
   EXPECT_EQ(with([](auto& j) {
               j["p"] = {{"1", 0}, {"2", 0}, {"3", 0}};

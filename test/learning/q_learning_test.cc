@@ -88,6 +88,17 @@ TEST(Heuristic, OnTheTriangleTheGreedyWalkIsScoredByItsReturn) {
   EXPECT_EQ(h.rollout.order, (std::vector<int>{1, 2, 3}));
 }
 
+// The default episode counts by size (plan.h; measured in docs/benchmarks.md, Learning):
+// 10^4 up to six rooms, 10^5 up to ten, 10^6 beyond.
+TEST(Plan, DefaultEpisodesStepUpAfterSixAndTenRooms) {
+  EXPECT_EQ(ml::defaultEpisodes(5), 10000);
+  EXPECT_EQ(ml::defaultEpisodes(6), 10000);
+  EXPECT_EQ(ml::defaultEpisodes(7), 100000);
+  EXPECT_EQ(ml::defaultEpisodes(10), 100000);
+  EXPECT_EQ(ml::defaultEpisodes(11), 1000000);
+  EXPECT_EQ(ml::defaultEpisodes(14), 1000000);
+}
+
 TEST(Plan, BeyondSixteenRoomsTheHeuristicPlans) {
   ml::RoomGraphSpec spec;
   spec.start = 1;

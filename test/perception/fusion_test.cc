@@ -165,6 +165,12 @@ TEST(CameraConfirmation, TheCameraRefutesACandidateInPlainViewAndASightingRevive
 TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
   const Scan open = testing::makeScan({{}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
   const Scan wall_in_front = testing::makeScan({{{Vec2(2, -3), Vec2(2, 3)}}, {}}, Pose2D{});
+  // A wall at 2 m that ends on the marble's bearing: it hides the marble's right half (the
+  // beams at lower bearings) or its left half.
+  const Scan right_hidden =
+      testing::makeScan({{{Vec2(2, -3), Vec2(2, 0.0)}}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
+  const Scan left_hidden =
+      testing::makeScan({{{Vec2(2, 0.0), Vec2(2, 3)}}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
   struct Case {
     const char* what;
     Vec2 where;
@@ -181,6 +187,8 @@ TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
       {"beyond the check range (9 m)", Vec2(9.2, 0), &open},
       {"closer than 1 m", Vec2(1.0, 0), &open},
       {"behind a wall the lidar sees at 2 m", Vec2(4, 0), &wall_in_front},
+      {"its right half behind a wall end", Vec2(4, 0), &right_hidden},
+      {"its left half behind a wall end", Vec2(4, 0), &left_hidden},
       {"no sweep yet", Vec2(4, 0), nullptr},
   };
   for (const Case& c : cases) {
@@ -193,6 +201,35 @@ TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
     ASSERT_EQ(fusion.tracks().size(), 1u) << c.what;
     EXPECT_EQ(fusion.tracks()[0].camera_misses, 0) << c.what;
     EXPECT_EQ(fusion.status(fusion.tracks()[0]), TrackStatus::kCandidate) << c.what;
+  }
+}
+
+// The sweep tells whether the camera's view of a candidate is clear on the beams within half
+// its angular radius of its bearing: one of them returning from in front of it, the first or
+// the last, is enough to say nothing (a post in front), and then the camera's misses do not
+// count.
+TEST(CameraConfirmation, OneBeamInFrontAtEitherEndOfTheSpanHidesIt) {
+  const Vec2 marble(4.0, 0.3);
+  const Scan open = testing::makeScan({{}, {{marble, 0.49}}}, Pose2D{});
+  const Vec2 to = marble - open.mount;
+  const double bearing = std::atan2(to.y(), to.x());
+  const double half = 0.5 * std::asin(0.5 / to.norm());
+  const int first =
+      static_cast<int>(std::ceil((bearing - half - open.angle_min) / open.angle_increment));
+  const int last =
+      static_cast<int>(std::floor((bearing + half - open.angle_min) / open.angle_increment));
+  ASSERT_GT(last, first + 1);
+  for (const int beam : {first, last, -1}) {
+    Scan scan = open;
+    if (beam >= 0) scan.ranges[static_cast<std::size_t>(beam)] = 2.0f;
+    MarbleFusion fusion;
+    for (int t = 0; t < 2; ++t) {
+      fusion.addDetections(t, {seen(marble.x(), marble.y())});
+      fusion.checkScan(t, scan, Pose2D{});
+    }
+    for (int f = 0; f < 3; ++f) fusion.checkFrame(kCamera, Pose2D{});
+    ASSERT_EQ(fusion.tracks().size(), 1u);
+    EXPECT_EQ(fusion.tracks()[0].camera_misses, beam >= 0 ? 0 : 3) << "beam " << beam;
   }
 }
 
