@@ -12,5 +12,5 @@ marblebot_test(lcm_node_test SOURCES lcm_node_test.cc lcm_log_feed_test.cc tick_
 # distances, the config-file reader.
 marblebot_test(common_helpers_test
   SOURCES rng_test.cc log_limit_test.cc data_path_test.cc grid_traversal_test.cc
-          wall_distance_test.cc config_file_test.cc log_test.cc progress_test.cc
+          wall_distance_test.cc config_file_test.cc log_test.cc progress_test.cc plot_test.cc
   DEPS marblebot_common)
