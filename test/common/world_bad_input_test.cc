@@ -1,6 +1,9 @@
 // Every bad world input gets an InputError that names the file and the field.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "common/input_error.h"
 #include "common/world.h"
 #include "test/common/world_fixture.h"
@@ -144,6 +147,27 @@ TEST_F(BadWorld, SpawnWeightForAnAbsentRoom) {
                              "marbles: {count: 1, spawn_weights: {7: 1.0}}\n");
   testing::expectInputError(loadError(bad), bad, "marbles.spawn_weights.7",
                             "no room with this label");
+}
+
+// Room labels are 1..255 (the rooms image's grey levels): 0 and 256 are refused as labels,
+// 255 is a label (here of no room, which is the next check).
+TEST_F(BadWorld, SpawnWeightLabelsAreOneTo255) {
+  writeValidWorld();
+  auto error = [&](const std::string& label) {
+    const auto bad = writeText("w2.yaml",
+                               "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
+                               "rooms: rooms.png\nrobot: {start: [0.5, 1, 0]}\n"
+                               "marbles: {count: 1, spawn_weights: {" +
+                                   label + ": 1.0}}\n");
+    return std::pair{loadError(bad), bad};
+  };
+  for (const char* label : {"0", "256"}) {
+    const auto [e, file] = error(label);
+    testing::expectInputError(e, file, std::string("marbles.spawn_weights.") + label,
+                              "room label must be 1..255");
+  }
+  const auto [e, file] = error("255");
+  testing::expectInputError(e, file, "marbles.spawn_weights.255", "no room with this label");
 }
 
 TEST_F(BadWorld, NegativeSpawnWeight) {
