@@ -55,6 +55,15 @@ TEST(GridMap, FarOutsideAndNotFiniteAreWall) {
   }
 }
 
+// A grid has at least one cell, a positive resolution and one cell value per cell.
+TEST(GridMap, AnEmptyOrInconsistentGridIsRefused) {
+  EXPECT_THROW(GridMap(0, 3, 0.1, Vec2::Zero(), {}), std::exception);
+  EXPECT_THROW(GridMap(3, 0, 0.1, Vec2::Zero(), {}), std::exception);
+  EXPECT_THROW(GridMap(1, 1, 0.0, Vec2::Zero(), {Cell::kFree}), std::exception);
+  EXPECT_THROW(GridMap(2, 1, 0.1, Vec2::Zero(), {Cell::kFree}), std::exception);
+  EXPECT_NO_THROW(GridMap(1, 1, 0.1, Vec2::Zero(), {Cell::kFree}));
+}
+
 TEST(Clearance, MeasuresDistanceToTheNearestWallEdge) {
   // 9 x 9 free map at 1 m/px: the centre cell is 4.5 m from the outside wall's edge... minus
   // the half cell: the centre of cell (4, 4) is 4.5 m from the image border.
