@@ -152,6 +152,11 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
   s.g[source_cell] = 0.0;
   s.parent[source_cell] = source_cell;
   open.emplace(h(source_cell), source_cell);
+  // A diagonal grid step from cell i to (c, r) across the corner of a blocked cell: no line
+  // of sight (lineOfSight's rule), so no step of the search.
+  const auto cutsACorner = [&](int i, int c, int r) {
+    return c != i % w_ && r != i / w_ && (!free_[index(c, i / w_)] || !free_[index(i % w_, r)]);
+  };
   while (!open.empty()) {
     const int i = open.top().second;
     open.pop();
@@ -169,7 +174,7 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
         if (c < 0 || r < 0 || c >= w_ || r >= h_) continue;
         const int j = index(c, r);
         if (!s.closed[j]) continue;
-        if (move.diagonal && (!free_[index(c, i / w_)] || !free_[index(i % w_, r)])) continue;
+        if (cutsACorner(i, c, r)) continue;
         const double cost = s.g[j] + (centre(j) - ci).norm();
         if (cost < best) {
           best = cost;
@@ -190,7 +195,7 @@ Oracle::Search Oracle::run(const Vec2& source, int source_cell, const std::vecto
       if (!free_[j] || s.closed[j]) continue;
       // The grid step i -> j must itself be a line of sight, so that SetVertex above can
       // always fall back on the cell that reached j.
-      if (move.diagonal && (!free_[index(c, i / w_)] || !free_[index(i % w_, r)])) continue;
+      if (cutsACorner(i, c, r)) continue;
       const double cost = s.g[p] + (pp - centre(j)).norm();
       if (cost < s.g[j]) {
         s.g[j] = cost;
