@@ -18,7 +18,7 @@ constexpr double kCandidateStep = 0.05;  // m
 
 std::vector<Vec2> packMarbles(const GridMap& grid, const MarbleFit& fit, std::size_t limit) {
   std::vector<Vec2> placed;
-  if (grid.width() == 0 || !(fit.radius > 0)) return placed;
+  if (grid.width() == 0 || !(fit.radius > 0) || limit == 0) return placed;
   const cv::Mat clearance = clearanceMetres(grid);
   const double res = grid.resolution();
   const int k = std::max(1, static_cast<int>(std::ceil(res / kCandidateStep - 1e-9)));

@@ -1,7 +1,8 @@
 marblebot_test(common_test
   SOURCES geometry_test.cc grid_map_test.cc world_test.cc world_bad_input_test.cc
           world_layout_test.cc project_worlds_test.cc yaml_fields_test.cc cli_test.cc
-          world_picture_test.cc marble_capacity_test.cc cluttered_map_test.cc
+          world_picture_test.cc marble_capacity_test.cc marble_capacity_properties_test.cc
+          cluttered_map_test.cc
   DEPS marblebot_common)
 add_dependencies(common_test marblebot-world marblebot-draw-world)
 

@@ -1,7 +1,8 @@
 // Room segmentation on drawn buildings: what must hold of every segmentation, whatever the
 // floor plan. Each building is a grid of rectangular rooms 4–9 m a side, walls 0.2 m thick,
 // joined by doorways 1–1.8 m wide (a spanning tree of them, and some more), some rooms with
-// a pillar; the truth is the rooms' rectangles. The segmentation must find each room as one
+// a pillar; the truth is the rooms' rectangles. A third of them have no outer walls: their
+// floor reaches the image's edges. The segmentation must find each room as one
 // region, label every floor cell and nothing else, and number its rooms in image order; with
 // no merging, every cell goes to a seed nearest to it along the floor.
 #include <gtest/gtest.h>
@@ -36,7 +37,9 @@ int doorStart(std::mt19937_64& rng, int lo, int hi, int width) {
   return draw(rng, lo + 5, hi - 5 - width);
 }
 
-Building drawBuilding(std::uint64_t seed) {
+// With `open_edges` the outer walls and the outside are cropped off: the rooms' floor runs
+// to the image's first and last rows and columns (outside the image is wall).
+Building drawBuilding(std::uint64_t seed, bool open_edges) {
   std::mt19937_64 rng(seed);
   const int nx = draw(rng, 2, 3), ny = draw(rng, 1, 3);
   std::vector<int> widths(nx), heights(ny);  // interior sizes, cells (0.1 m)
@@ -84,15 +87,22 @@ Building drawBuilding(std::uint64_t seed) {
       b.map(cv::Rect(start, y0[j] + heights[j], width, 2)).setTo(255);
     }
   }
+  if (open_edges) {
+    const cv::Rect inside(3, 3, x - 2 - 3, y - 2 - 3);
+    b.map = b.map(inside).clone();
+    b.labels = b.labels(inside).clone();
+  }
   return b;
 }
 
-constexpr int kBuildings = 24;
+// The first kWalledBuildings have an outside all round; the rest have open edges.
+constexpr int kWalledBuildings = 24, kBuildings = 36;
 
 class DrawnBuilding : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
-    building_ = drawBuilding(streamSeed(20261224, static_cast<std::uint64_t>(GetParam())));
+    building_ = drawBuilding(streamSeed(20261224, static_cast<std::uint64_t>(GetParam())),
+                             GetParam() >= kWalledBuildings);
     grid_ = testing::gridFromImage(building_.map);
   }
   Building building_;

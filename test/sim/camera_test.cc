@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -230,6 +231,32 @@ TEST(CameraTest, AMarbleCutByTheImageEdgeShowsInTheLastColumn) {
   EXPECT_GT(last_column_only, 0);
 }
 
+// A small marble pushed into a wall's foot (as a contact may press it a little): its
+// pixels are only those in front of the wall's face, down to the wall's lowest row, where
+// the floor beyond the face is hidden too. The marble steps 1 mm at a time through the
+// band of floor that the wall's lowest row would show without the wall. A frame drawn
+// without truth (the simulator's, which tests the background per pixel instead of
+// reading it back from the truth's depth) is the same image as one drawn with it.
+TEST(CameraTest, AMarblePressedIntoAWallsFootShowsOnlyInFrontOfTheFace) {
+  const GridMap walled = openWorld([](double x, double y) { return x > 2.0 && x < 2.3 && y > -3; });
+  const GridMap open = openWorld();
+  const CameraConfig config;
+  int hidden_in_part = 0;
+  for (int step = 0; step <= 60; ++step) {
+    const SceneMarble marble{1, Vec2(1.99 + 0.001 * step, 0.0), 0.02};
+    const auto [shown, in_the_open] =
+        expectMarbleShownWhereNearer(open, walled, marble, cameraAtOrigin(config));
+    hidden_in_part += shown < in_the_open;
+    RgbImage with_truth, without;
+    CameraTruth truth;
+    const Scene scene{&walled, 2.0, {marble}};
+    renderCamera(scene, cameraAtOrigin(config), config, &with_truth, &truth);
+    renderCamera(scene, cameraAtOrigin(config), config, &without);
+    EXPECT_TRUE(with_truth.rgb == without.rgb) << "marble at x " << marble.position.x();
+  }
+  EXPECT_GT(hidden_in_part, 10);
+}
+
 TEST(CameraTest, NearerMarbleOccludesTheFarther) {
   const GridMap grid = openWorld();
   const CameraConfig config;
@@ -342,6 +369,43 @@ TEST(CameraTest, WallTallerThanTheViewFillsTheColumn) {
   renderCamera(Scene{&grid, 2.0, {}}, cameraAtOrigin(config), config, &image, &truth);
   for (int v = 0; v < config.height; ++v) {
     EXPECT_NEAR(truth.depth[static_cast<std::size_t>(v) * config.width + 160], 0.5, 1e-6);
+  }
+}
+
+// The pixels a sphere covers, by a ray-sphere test of each pixel's ray (the camera at the
+// origin, height `lens`): the truth for marbles the projection's shortcuts might miss.
+int pixelsOnTheSphere(const CameraConfig& config, const Eigen::Vector3d& centre, double r) {
+  int covered = 0;
+  for (int v = 0; v < config.height; ++v) {
+    for (int u = 0; u < config.width; ++u) {
+      const Eigen::Vector3d ray(1.0, -(u - config.cx()) / config.fx(),
+                                -(v - config.cy()) / config.fy());
+      const double t = ray.dot(centre) / ray.squaredNorm();
+      covered += t > 0 && (t * ray - centre).norm() < r;
+    }
+  }
+  return covered;
+}
+
+// A big marble just beside the lens: the camera lies within its radius of the centre in
+// the vertical plane along the axis (every row may be covered), though the sphere is
+// mostly outside the view. Its pixels are still every pixel whose ray meets it.
+TEST(CameraTest, AMarbleBesideTheLensCoversEveryPixelItsSphereDoes) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const double r = 0.5;
+  for (const Vec2& at : {Vec2(0.3, 0.45), Vec2(0.2, -0.5), Vec2(0.35, 0.6)}) {
+    const Eigen::Vector3d centre(at.x(), at.y(), r - config.mount_height);
+    ASSERT_LT(std::hypot(centre.x(), centre.z()), r);  // within the slab of the rows
+    ASSERT_GT(centre.norm(), r);                       // the lens outside the sphere
+    RgbImage image;
+    CameraTruth truth;
+    renderCamera(Scene{&grid, 2.0, {{1, at, r}}}, cameraAtOrigin(config), config, &image, &truth);
+    const int expected = pixelsOnTheSphere(config, centre, r);
+    ASSERT_GT(expected, 1000) << at.transpose();
+    const int shown =
+        static_cast<int>(std::count(truth.marble_id.begin(), truth.marble_id.end(), 1));
+    EXPECT_NEAR(shown, expected, 0.01 * expected) << at.transpose();
   }
 }
 
