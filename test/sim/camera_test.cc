@@ -118,6 +118,56 @@ TEST(CameraTest, MarbleIsABlueDiscAtItsProjection) {
   }
 }
 
+// The shading of docs/sim-sensors.md, per pixel: colour · (0.3 + 0.7·max(0, n·l)),
+// rounded, with n the sphere's normal at the pixel's hit (from the truth's depth) and l
+// normalize(−0.3, −0.5, 1) in the world frame, turned into the camera's. Looking east from
+// the marble's west or south-west, the side the light comes from, the camera sees both its
+// lit pole (the full colour) and its unlit underside (the ambient share alone).
+TEST(CameraTest, AMarblesShadeIsLambertPlusAmbientRounded) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const Eigen::Vector3d world_light = Eigen::Vector3d(-0.3, -0.5, 1.0).normalized();
+  const double r = 0.5;
+  for (const double heading : {0.0, 2.0}) {
+    const Vec2 forward(std::cos(heading), std::sin(heading)), left(-forward.y(), forward.x());
+    const Pose2D robot{-config.mount_x * forward.x(), -config.mount_x * forward.y(), heading};
+    const Eigen::Vector3d light(world_light.head<2>().dot(forward), world_light.head<2>().dot(left),
+                                world_light.z());
+    for (const Vec2& at : {Vec2(3.0, 0.0), Vec2(2.5, 1.0), Vec2(3.0, 1.2), Vec2(5.0, 2.0)}) {
+      const SceneMarble marble{1, at.x() * forward + at.y() * left, r};
+      RgbImage image;
+      CameraTruth truth;
+      renderCamera(Scene{&grid, 2.0, {marble}}, robot, config, &image, &truth);
+      const Eigen::Vector3d centre(at.x(), at.y(), r - config.mount_height);  // camera frame
+      int pixels = 0, exact = 0, brightest = 0, darkest = 255;
+      for (int v = 0; v < config.height; ++v) {
+        for (int u = 0; u < config.width; ++u) {
+          const std::size_t i = static_cast<std::size_t>(v) * config.width + u;
+          if (truth.marble_id[i] != 1) continue;
+          const Eigen::Vector3d ray(1.0, -(u - config.cx()) / config.fx(),
+                                    -(v - config.cy()) / config.fy());
+          const Eigen::Vector3d normal = (truth.depth[i] * ray - centre) / r;
+          const double shade = 0.3 + 0.7 * std::max(0.0, normal.dot(light));
+          const int expected = static_cast<int>(std::lround(204.0 * shade));
+          const std::uint8_t* rgb = &image.rgb[3 * i];
+          ASSERT_EQ(rgb[0], 0);
+          ASSERT_EQ(rgb[1], 0);
+          ASSERT_LE(std::abs(rgb[2] - expected), 1) << "pixel " << u << ", " << v;
+          ++pixels;
+          exact += rgb[2] == expected;
+          brightest = std::max<int>(brightest, rgb[2]);
+          darkest = std::min<int>(darkest, rgb[2]);
+        }
+      }
+      ASSERT_GT(pixels, 1000) << at.transpose();
+      EXPECT_GT(exact, 0.99 * pixels) << at.transpose();  // a float depth may tip a rounding
+      if (heading != 0.0) continue;
+      EXPECT_EQ(brightest, 204) << at.transpose();
+      EXPECT_EQ(darkest, 61) << at.transpose();  // round(0.3 · 204)
+    }
+  }
+}
+
 TEST(CameraTest, MarbleFollowsTheRobotPose) {
   // The same relative geometry from a rotated, translated robot gives the same picture.
   const GridMap grid = openWorld();
