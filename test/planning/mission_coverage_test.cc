@@ -127,6 +127,51 @@ TEST(Viewpoints, EachCandidateSeesTheRoomCellsOfItsCastSortedOnce) {
   EXPECT_GT(checked, 20);
 }
 
+// The candidates are the room's cells on the lattice of pitch `spacing` anchored at the
+// grid's origin (the middle cell of each pitch × pitch block) whose clearance is at least
+// min_clearance, in the order of the room's cells; a room with none has its fallback alone.
+// Checked on every room of the project worlds, at two spacings, and with a clearance only
+// the largest rooms have.
+TEST(Viewpoints, TheCandidatesAreTheRoomsClearLatticeCells) {
+  int rooms_checked = 0, fallbacks = 0;
+  for (const char* name : {"bigworld", "fiveroom"}) {
+    const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/" + name + ".yaml");
+    const RoomGraph rooms = buildRoomGraph(world);
+    const GridMap& grid = rooms.grid();
+    const cv::Mat clearance = clearanceMetres(grid);
+    for (const auto& [spacing, min_clearance] : {std::pair{1.5, 0.7}, {0.9, 0.7}, {1.5, 2.5}}) {
+      ViewpointConfig config;
+      config.spacing = spacing;
+      config.min_clearance = min_clearance;
+      config.range = 0.5;  // a short cast: this test is about where the candidates are
+      const int pitch = static_cast<int>(std::lround(spacing / grid.resolution()));
+      for (const RoomInfo& r : rooms.rooms()) {
+        const std::vector<Pixel> cells = rooms.roomCells(r.label);
+        const RoomViews views = roomViews(grid, clearance, r.label, cells, r.interior, config);
+        std::vector<Vec2> want;
+        for (const Pixel& p : cells) {
+          if (p.col % pitch != pitch / 2 || p.row % pitch != pitch / 2) continue;
+          if (clearanceAt(clearance, grid, grid.pixelCentre(p)) < config.min_clearance) continue;
+          want.push_back(grid.pixelCentre(p));
+        }
+        if (want.empty()) want.push_back(r.interior), ++fallbacks;
+        ASSERT_EQ(views.candidates.size(), want.size()) << name << " room " << r.label;
+        for (std::size_t i = 0; i < want.size(); ++i) {
+          EXPECT_EQ(views.candidates[i].position, want[i]) << name << " room " << r.label;
+        }
+        std::vector<int> indices;
+        for (const Pixel& p : cells) indices.push_back(p.row * grid.width() + p.col);
+        std::sort(indices.begin(), indices.end());
+        EXPECT_EQ(views.cells, indices) << name << " room " << r.label;
+        EXPECT_EQ(views.label, r.label);
+        ++rooms_checked;
+      }
+    }
+  }
+  EXPECT_GT(rooms_checked, 30);
+  EXPECT_GT(fallbacks, 2);  // rooms with no lattice cell that clear
+}
+
 std::vector<int> indices(int first, int count) {
   std::vector<int> out(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) out[static_cast<std::size_t>(k)] = first + k;
