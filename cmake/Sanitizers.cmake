@@ -31,10 +31,14 @@ set(MARBLEBOT_BUS_FUZZ_WORLD bigworld CACHE STRING "world of the bus fuzz stack 
 # spare capacity or in the next member of a struct; these checks see both. On in both
 # sanitizer trees (build-asan, build-tsan: tools/sanitize) and in the mutation sampler's
 # build (tools/mutants), off in build/, whose timings the benchmarks report.
+# With them, OpenCV's own index checks in its inline code (CV_DbgAssert in cv::Mat::at,
+# ptr and the like: a row or column outside the matrix throws cv::Exception): _DEBUG turns
+# them on, and of the libraries we include only OpenCV's headers read it (on gcc and clang
+# it does not change OpenCV's ABI guard, which looks at _GLIBCXX_DEBUG).
 # docs/testing.md, "Sanitizers".
-option(MARBLEBOT_ASSERTIONS "abort on the C++ library's failed preconditions (-D_GLIBCXX_ASSERTIONS)" OFF)
+option(MARBLEBOT_ASSERTIONS "abort on the C++ library's failed preconditions (-D_GLIBCXX_ASSERTIONS, OpenCV's index checks)" OFF)
 if(MARBLEBOT_ASSERTIONS)
-  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS _DEBUG)
 endif()
 
 if(MARBLEBOT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
