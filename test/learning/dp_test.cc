@@ -51,6 +51,24 @@ TEST(RoomMdp, MovesGoByNeighbourThenByLength) {
   EXPECT_EQ(mdp.neighbour(0, 2), 2);
 }
 
+// A walk takes the shortest of parallel doors: from the triangle's start, rooms 1 and 2
+// (labels 2 and 3) each have two doors to it, the shorter listed first. Walking to either
+// costs the shorter door's length.
+TEST(Heuristic, AWalkTakesTheShortestOfParallelDoors) {
+  ml::RoomGraphSpec spec = ml::testing::triangle();
+  spec.edges = {{1, 2, 1.0}, {1, 2, 3.0}, {1, 3, 2.0}, {1, 3, 6.0}, {2, 3, 2.0}};
+  const ml::RoomMdp mdp(spec);
+  ASSERT_EQ(mdp.degree(0), 4);
+  for (const int target : {1, 2}) {
+    const int shortest = target == 1 ? 0 : 2;  // the move index of the shorter door
+    std::vector<bool> visited(3, false);
+    visited[0] = true;
+    const ml::Rollout walk = ml::walkOrder(mdp, {target});
+    EXPECT_NEAR(walk.discounted_return, mdp.reward(0, shortest, visited), 1e-12) << target;
+    EXPECT_EQ(walk.moves, (std::vector<int>{spec.labels[target]}));
+  }
+}
+
 // On the seed's five rooms the optimum needs a move back through a visited room
 // (5 → 3 → 4 → 3 → 2 → 1): the value iteration inside a set.
 TEST(Dp, FiveRoomsNeedsMovesThroughVisitedRooms) {

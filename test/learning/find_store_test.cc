@@ -178,6 +178,15 @@ TEST(RoomProbabilities, UniformPriorThenAreaNormalisedFinds) {
   // finds in a room outside the graph are ignored.
   p = ml::roomProbabilities({{7, 50}}, areas, 20.0);
   EXPECT_NEAR(p[1], 0.5, 1e-12);
+  // A room of no floor (a label with no free cell left) takes 0, whatever was found in
+  // it, and the others share the whole; with no floor at all, every room alike.
+  p = ml::roomProbabilities({{1, 5}, {3, 5}}, {{1, 100.0}, {2, 300.0}, {3, 0.0}}, 0.0);
+  EXPECT_NEAR(p[1], 1.0, 1e-12);
+  EXPECT_EQ(p[2], 0.0);
+  EXPECT_EQ(p[3], 0.0);
+  p = ml::roomProbabilities({{1, 5}}, {{1, 0.0}, {2, 0.0}}, 20.0);
+  EXPECT_NEAR(p[1], 0.5, 1e-12);
+  EXPECT_NEAR(p[2], 0.5, 1e-12);
 }
 
 TEST(RunTracker, CountsEachMarbleOnceInItsRoom) {

@@ -365,23 +365,30 @@ TEST(CameraMarbles, OverlappingTwinsAreSeparated) {
 }
 
 // blueMaskRow's vector loop (16 pixels at a time) and its scalar tail give the same mask
-// for every RGB colour: which of them handles a pixel never matters.
+// for every RGB colour: which of them handles a pixel never matters. With the shipped
+// window, and with the widest one (hue 90..150, any saturation and value), whose edges
+// are the colours where blue ties with red or green.
 TEST(CameraMarbles, TheVectorAndScalarBlueTestsAgree) {
-  const CameraMarbleConfig config;
-  std::vector<std::uint8_t> row(3 * 256), vector_mask(256), scalar_mask(256);
-  long differ = 0;
-  for (int r = 0; r < 256; ++r) {
-    for (int g = 0; g < 256; ++g) {
-      for (int b = 0; b < 256; ++b) {
-        row[3 * b] = std::uint8_t(r), row[3 * b + 1] = std::uint8_t(g),
-                row[3 * b + 2] = std::uint8_t(b);
+  CameraMarbleConfig widest;
+  widest.hue_min = 90, widest.hue_max = 150, widest.sat_min = 0, widest.val_min = 0;
+  for (const CameraMarbleConfig& config : {CameraMarbleConfig{}, widest}) {
+    std::vector<std::uint8_t> row(3 * 256), vector_mask(256), scalar_mask(256);
+    long differ = 0, blue = 0;
+    for (int r = 0; r < 256; ++r) {
+      for (int g = 0; g < 256; ++g) {
+        for (int b = 0; b < 256; ++b) {
+          row[3 * b] = std::uint8_t(r), row[3 * b + 1] = std::uint8_t(g),
+                  row[3 * b + 2] = std::uint8_t(b);
+        }
+        blueMaskRow(config, row.data(), vector_mask.data(), 256);  // 16 vector steps
+        for (int b = 0; b < 256; ++b) blueMaskRow(config, row.data() + 3 * b, &scalar_mask[b], 1);
+        differ += vector_mask != scalar_mask;
+        blue += std::count_if(scalar_mask.begin(), scalar_mask.end(), [](auto m) { return m; });
       }
-      blueMaskRow(config, row.data(), vector_mask.data(), 256);  // 16 vector steps
-      for (int b = 0; b < 256; ++b) blueMaskRow(config, row.data() + 3 * b, &scalar_mask[b], 1);
-      differ += vector_mask != scalar_mask;
     }
+    EXPECT_EQ(differ, 0) << "rows of 256 colours that differ, hue from " << config.hue_min;
+    EXPECT_GT(blue, 100000);
   }
-  EXPECT_EQ(differ, 0) << "rows of 256 colours that differ";
 }
 
 // The blue test from RGB equals OpenCV's HSV threshold (cvtColor, inRange) but where OpenCV
