@@ -126,6 +126,15 @@ TEST(FindStore, CorruptStoreIsRefusedNamingTheFieldAndKept) {
   std::ofstream(path, std::ios::trunc)
       << R"({"version": 1, "worlds": {"w": {"runs": [{"finds": {}}]}}})";
   EXPECT_EQ(errorLoading(path).rfind(path + ": worlds.w.runs[0].times: missing", 0), 0u);
+  // A time or a run's length that is not a number.
+  std::ofstream(path, std::ios::trunc)
+      << R"({"version": 1, "worlds": {"w": {"runs": [{"finds": {}, "times": [1.5, "2"], "collected": 0, "total": 5, "sim_time": 1}]}}})";
+  EXPECT_EQ(errorLoading(path).rfind(path + ": worlds.w.runs[0].times[1]: not a number", 0), 0u)
+      << errorLoading(path);
+  std::ofstream(path, std::ios::trunc)
+      << R"({"version": 1, "worlds": {"w": {"runs": [{"finds": {}, "times": [], "collected": 0, "total": 5, "sim_time": true}]}}})";
+  EXPECT_EQ(errorLoading(path).rfind(path + ": worlds.w.runs[0].sim_time: not a number", 0), 0u)
+      << errorLoading(path);
 }
 
 TEST(FindStore, UnreadableStoreIsRefused) {
