@@ -103,6 +103,47 @@ void growSeeds(cv::Mat& labels, const cv::Mat& free_mask) {
   }
 }
 
+// Furniture is box-like: its bounding box at most this much longer than wide.
+constexpr double kMaxFurnitureAspect = 2.5;
+
+// The cells the distance transform counts as floor: free cells, and furniture (small
+// non-free islands away from the image border).
+cv::Mat floorMask(const cv::Mat& free_mask, double cell_area, double max_furniture_area) {
+  cv::Mat blocked = free_mask == 0, parts, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(blocked, parts, stats, centroids, 8, CV_32S);
+  std::vector<std::uint8_t> furniture(static_cast<std::size_t>(n), 0);
+  for (int c = 1; c < n; ++c) {
+    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(c, cv::CC_STAT_WIDTH), h = stats.at<int>(c, cv::CC_STAT_HEIGHT);
+    const int cells = stats.at<int>(c, cv::CC_STAT_AREA);
+    const bool inside = x > 0 && y > 0 && x + w < free_mask.cols && y + h < free_mask.rows;
+    // Compact (a box, not an L or T of wall) and stubby (not a stretch of wall).
+    const bool compact =
+        2 * cells >= w * h && std::max(w, h) <= kMaxFurnitureAspect * std::min(w, h);
+    furniture[c] = inside && compact && cells * cell_area <= max_furniture_area;
+  }
+  cv::Mat floor = free_mask.clone();
+  parts.forEach<int>([&](const int& c, const int* pos) {
+    if (furniture[static_cast<std::size_t>(c)]) floor.at<std::uint8_t>(pos[0], pos[1]) = 1;
+  });
+  return floor;
+}
+
+// Clearance in metres over a floor mask, as common/clearance.h measures it (distance from
+// a cell's centre to the nearest non-floor cell's edge; outside the image is wall).
+cv::Mat floorClearance(const cv::Mat& floor, double resolution) {
+  cv::Mat padded;
+  cv::copyMakeBorder(floor, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat distance;
+  cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::Mat clearance = distance(cv::Rect(1, 1, floor.cols, floor.rows)).clone();
+  const float res = static_cast<float>(resolution);
+  clearance.forEach<float>([&](float& d, const int*) { d = d > 0.f ? (d - 0.5f) * res : 0.f; });
+  return clearance;
+}
+
+}  // namespace
+
 // Merges each room smaller than min_cells into the neighbour it shares the longest
 // 4-neighbour boundary with (smallest rooms first), then renumbers 1..n by first cell in
 // image order. Returns n.
@@ -157,47 +198,6 @@ int mergeSmallRooms(cv::Mat& labels, int count, int min_cells) {
   }
   return next;
 }
-
-// Furniture is box-like: its bounding box at most this much longer than wide.
-constexpr double kMaxFurnitureAspect = 2.5;
-
-// The cells the distance transform counts as floor: free cells, and furniture (small
-// non-free islands away from the image border).
-cv::Mat floorMask(const cv::Mat& free_mask, double cell_area, double max_furniture_area) {
-  cv::Mat blocked = free_mask == 0, parts, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(blocked, parts, stats, centroids, 8, CV_32S);
-  std::vector<std::uint8_t> furniture(static_cast<std::size_t>(n), 0);
-  for (int c = 1; c < n; ++c) {
-    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
-    const int w = stats.at<int>(c, cv::CC_STAT_WIDTH), h = stats.at<int>(c, cv::CC_STAT_HEIGHT);
-    const int cells = stats.at<int>(c, cv::CC_STAT_AREA);
-    const bool inside = x > 0 && y > 0 && x + w < free_mask.cols && y + h < free_mask.rows;
-    // Compact (a box, not an L or T of wall) and stubby (not a stretch of wall).
-    const bool compact =
-        2 * cells >= w * h && std::max(w, h) <= kMaxFurnitureAspect * std::min(w, h);
-    furniture[c] = inside && compact && cells * cell_area <= max_furniture_area;
-  }
-  cv::Mat floor = free_mask.clone();
-  parts.forEach<int>([&](const int& c, const int* pos) {
-    if (furniture[static_cast<std::size_t>(c)]) floor.at<std::uint8_t>(pos[0], pos[1]) = 1;
-  });
-  return floor;
-}
-
-// Clearance in metres over a floor mask, as common/clearance.h measures it (distance from
-// a cell's centre to the nearest non-floor cell's edge; outside the image is wall).
-cv::Mat floorClearance(const cv::Mat& floor, double resolution) {
-  cv::Mat padded;
-  cv::copyMakeBorder(floor, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat distance;
-  cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  cv::Mat clearance = distance(cv::Rect(1, 1, floor.cols, floor.rows)).clone();
-  const float res = static_cast<float>(resolution);
-  clearance.forEach<float>([&](float& d, const int*) { d = d > 0.f ? (d - 0.5f) * res : 0.f; });
-  return clearance;
-}
-
-}  // namespace
 
 Segmentation segmentRooms(const GridMap& grid, const SegmentationParams& params) {
   Segmentation out;

@@ -52,6 +52,12 @@ struct Segmentation {
 // no seed reaches (pockets cut off from every seed) keep label 0.
 Segmentation segmentRooms(const GridMap& grid, const SegmentationParams& params = {});
 
+// segmentRooms' last step, on its own for tests: merges each room of `labels` (CV_32S,
+// 1..count, 0 no room) smaller than min_cells into the neighbour it shares the longest
+// 4-neighbour boundary with (the lower label among equals), smallest rooms first; a small
+// room with no neighbouring room stays. Then renumbers 1..n by first cell in image order. Returns n.
+int mergeSmallRooms(cv::Mat& labels, int count, int min_cells);
+
 // Bormann's per-room scores of a segmentation against ground-truth labels (both CV_32S
 // or CV_8U, same size; 0 = no room, ignored in both). Recall of a true room: the share of
 // it covered by the one segment that overlaps it most; precision of a segment: the share

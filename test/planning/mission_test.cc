@@ -570,16 +570,25 @@ TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
   bool said_unreachable = false;
   const Trace run =
       drive(mission, world.robot_start, 20000, [&](std::int64_t utime, const Pose2D&) {
-        if (utime == 5 * kTick) mission.onMarbles(utime, {{3, in_wall}});
+        // Fusion goes on publishing it for a few ticks.
+        if (utime >= 5 * kTick && utime <= 9 * kTick) mission.onMarbles(utime, {{3, in_wall}});
       });
   for (const MissionStep& s : run.steps) said_unreachable |= s.status.state == "unreachable";
   EXPECT_TRUE(said_unreachable) << "MISSION says so";
-  // On the very tick of the sighting, not only later (a viewpoint given up says it too).
-  ASSERT_GT(run.steps.size(), 5u);
+  // On the very tick of the sighting, not only later (a viewpoint given up says it too),
+  // and once: the sightings after it are of a marble already given up.
+  ASSERT_GT(run.steps.size(), 9u);
   EXPECT_EQ(run.steps[5].status.state, "unreachable") << "the tick of the sighting";
   EXPECT_NE(run.steps[4].status.state, "unreachable") << "and not before it";
-  EXPECT_TRUE(anyLine(run.log, "marble 3 at (-6.95, 0.00) not chased: too close to a wall"))
-      << "a log line names it";
+  for (int k = 6; k <= 9; ++k) EXPECT_NE(run.steps[k].status.state, "unreachable") << k;
+  EXPECT_EQ(std::count_if(run.log.begin(), run.log.end(),
+                          [](const std::string& line) {
+                            return line.find(
+                                       "marble 3 at (-6.95, 0.00) not chased: too close to "
+                                       "a wall") != std::string::npos;
+                          }),
+            1)
+      << "one log line names it";
   EXPECT_EQ(mission.status().state, "done") << "and the mission moves on";
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
 }

@@ -212,6 +212,107 @@ TEST_P(DrawnBuilding, WithNoMergingEachCellGoesToASeedNearestAlongTheFloor) {
   }
 }
 
+// Labels 0..count on a w × h image: rectangles of random labels painted over each other
+// (a label may end up in several pieces, or in none), some cells 0.
+cv::Mat drawRoomLabels(std::mt19937_64& rng, int w, int h, int count) {
+  cv::Mat labels(h, w, CV_32S, cv::Scalar(0));
+  for (int k = 0; k < 2 * count; ++k) {
+    const int x = draw(rng, 0, w - 1), y = draw(rng, 0, h - 1);
+    const int rw = draw(rng, 1, w - x), rh = draw(rng, 1, h - y);
+    labels(cv::Rect(x, y, rw, rh)).setTo(draw(rng, 1, count));
+  }
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      if (uniform01(rng) < 0.05) labels.at<int>(r, c) = 0;
+    }
+  }
+  return labels;
+}
+
+// What the merge promises, on drawn label images: walls stay walls and rooms stay rooms;
+// each room goes whole into one room; two rooms of min_cells or more never merge; a room
+// left below min_cells touches no other room; the result is numbered 1..n in image order.
+TEST(MergeSmallRooms, DrawnLabelImages) {
+  std::mt19937_64 rng(20261224);
+  int merged = 0, islands = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const int w = draw(rng, 4, 30), h = draw(rng, 4, 30), count = draw(rng, 2, 9);
+    const cv::Mat before = drawRoomLabels(rng, w, h, count);
+    const int min_cells = draw(rng, 2, 60);
+    cv::Mat after = before.clone();
+    const int n = mergeSmallRooms(after, count, min_cells);
+    std::map<int, int> size_before, size_after;
+    std::map<int, std::set<int>> went_to;  // input label -> output labels
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const int a = before.at<int>(r, c), b = after.at<int>(r, c);
+        ASSERT_EQ(a == 0, b == 0) << "trial " << trial << " cell " << c << ", " << r;
+        if (a == 0) continue;
+        ++size_before[a], ++size_after[b];
+        went_to[a].insert(b);
+      }
+    }
+    std::map<int, int> big_inputs;  // output label -> input labels of min_cells or more
+    for (const auto& [label, outputs] : went_to) {
+      ASSERT_EQ(outputs.size(), 1u) << "trial " << trial << ": room " << label << " split";
+      if (size_before[label] >= min_cells) ++big_inputs[*outputs.begin()];
+    }
+    for (const auto& [label, k] : big_inputs) {
+      EXPECT_LE(k, 1) << "trial " << trial << ": two large rooms merged into " << label;
+    }
+    merged += static_cast<int>(size_before.size() - size_after.size());
+    for (const auto& [label, size] : size_after) {
+      if (size >= min_cells) continue;
+      ++islands;
+      for (int r = 0; r < h; ++r) {
+        for (int c = 0; c < w; ++c) {
+          if (after.at<int>(r, c) != label) continue;
+          for (const auto& [dr, dc] : {std::pair{0, 1}, {1, 0}, {0, -1}, {-1, 0}}) {
+            const int nr = r + dr, nc = c + dc;
+            if (nr < 0 || nc < 0 || nr >= h || nc >= w) continue;
+            const int other = after.at<int>(nr, nc);
+            EXPECT_TRUE(other == 0 || other == label)
+                << "trial " << trial << ": room " << label << " of " << size
+                << " cells left beside room " << other;
+          }
+        }
+      }
+    }
+    int seen = 0;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const int label = after.at<int>(r, c);
+        if (label <= seen) continue;
+        ASSERT_EQ(label, seen + 1) << "trial " << trial;
+        seen = label;
+      }
+    }
+    EXPECT_EQ(seen, n) << "trial " << trial;
+  }
+  EXPECT_GT(merged, 50);  // the draws merge rooms,
+  EXPECT_GT(islands, 5);  // and leave some small rooms alone
+}
+
+// A small room between two large ones goes to the one it shares more boundary with:
+// 3 cells with the west room, 5 with the east one; on a tie, to the lower label.
+TEST(MergeSmallRooms, IntoTheLongestSharedBoundary) {
+  cv::Mat labels(5, 12, CV_32S, cv::Scalar(0));
+  labels(cv::Rect(0, 0, 5, 5)).setTo(1);
+  labels(cv::Rect(7, 0, 5, 5)).setTo(2);
+  labels(cv::Rect(5, 0, 2, 5)).setTo(3);         // the small room, 2 × 5
+  labels(cv::Rect(4, 0, 1, 2)).setTo(0);         // a wall cuts the west boundary to 3 cells
+  ASSERT_EQ(mergeSmallRooms(labels, 3, 20), 2);  // rooms 1 and 2 have 23 and 25 cells
+  EXPECT_EQ(labels.at<int>(2, 5), labels.at<int>(2, 8));
+  EXPECT_NE(labels.at<int>(2, 5), labels.at<int>(2, 0));
+  // Equal boundaries (5 and 5): the lower label, here the west room.
+  labels.setTo(0);
+  labels(cv::Rect(0, 0, 5, 5)).setTo(1);
+  labels(cv::Rect(7, 0, 5, 5)).setTo(2);
+  labels(cv::Rect(5, 0, 2, 5)).setTo(3);
+  ASSERT_EQ(mergeSmallRooms(labels, 3, 20), 2);
+  EXPECT_EQ(labels.at<int>(2, 5), labels.at<int>(2, 0));
+}
+
 INSTANTIATE_TEST_SUITE_P(Seeds, DrawnBuilding, ::testing::Range(0, kBuildings));
 
 }  // namespace
