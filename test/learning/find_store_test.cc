@@ -166,6 +166,18 @@ TEST(RunTracker, CountsBeyondTheStoreAreIgnoredAndTheSavedStoreLoads) {
   store.addRun("w", tracker.record());
   store.save((dir / "finds.json").string());
   EXPECT_EQ(ml::FindStore::load((dir / "finds.json").string()).runs("w").size(), 1u);
+  // The largest counts the store holds are kept, and that store loads too.
+  ml::RunTracker largest([](double, double) { return 1; });
+  EXPECT_FALSE(largest.offer({1000000, 0, 0.0, 0.0, 1, true, 0, ml::kStoreMaxCount + 1}));
+  EXPECT_FALSE(largest.offer({1000000, 0, 0.0, 0.0, 1, true, ml::kStoreMaxCount + 1, 2}));
+  EXPECT_TRUE(
+      largest.offer({1000000, 0, 0.0, 0.0, 1, true, ml::kStoreMaxCount, ml::kStoreMaxCount}));
+  EXPECT_EQ(largest.record().total, ml::kStoreMaxCount);
+  ml::FindStore big;
+  big.addRun("w", largest.record());
+  big.save((dir / "big.json").string());
+  EXPECT_EQ(ml::FindStore::load((dir / "big.json").string()).runs("w").at(0).total,
+            ml::kStoreMaxCount);
   fs::remove_all(dir);
 }
 

@@ -593,6 +593,23 @@ TEST_F(SmallWorld, AMarbleInAWallIsGivenUpWithALogLineAndTheMissionMovesOn) {
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
 }
 
+// MISSION's distance is the length of the path the robot's poses drew, tick by tick.
+TEST_F(SmallWorld, TheDistanceIsTheLengthOfThePosesPath) {
+  Mission mission(rooms, *planner, MissionConfig{});
+  double travelled = 0.0;
+  std::optional<Vec2> last;
+  int checked = 0;
+  drive(mission, world.robot_start, 3000, [&](std::int64_t, const Pose2D& pose) {
+    const Vec2 at(pose.x, pose.y);
+    EXPECT_NEAR(mission.status().distance, travelled, 1e-9) << "before this step";
+    if (last) travelled += (at - *last).norm();
+    last = at;
+    ++checked;
+  });
+  EXPECT_GT(travelled, 5.0);  // the whole mission: 73 ticks, 6.2 m
+  EXPECT_GT(checked, 50);
+}
+
 TEST_F(SmallWorld, TheTimeBudgetEndsTheMissionAsFailed) {
   MissionConfig config;
   config.time_budget = 5.0;
