@@ -179,6 +179,19 @@ TEST_F(MarbleSpawnTest, ThePackingKeepsToTheWeightedRooms) {
   }
 }
 
+// Weights that leave no room to spawn in (each room weighs 0; the one positive weight
+// names a room the map does not have) refuse the spawn rather than put marbles in rooms
+// of weight 0.
+TEST_F(MarbleSpawnTest, NoRoomOfPositiveWeightRefusesTheSpawn) {
+  World world = loadWorld(projectWorld("fiveroom"));
+  for (auto& entry : world.marbles.spawn_weights) entry.second = 0.0;
+  world.marbles.spawn_weights[99] = 1.0;
+  SpawnRules rules;
+  rules.radius = world.marbles.radius;
+  rules.count = 1;
+  EXPECT_THROW(spawnMarbles(world, rules, 1), std::runtime_error);
+}
+
 TEST(DistanceToObstacleTest, ExactToTheCellEdge) {
   std::vector<Cell> cells(5 * 5, Cell::kFree);
   cells[2 * 5 + 4] = Cell::kOccupied;  // col 4, row 2: x in [4, 5], y in [2, 3]
