@@ -54,5 +54,25 @@ TEST(ControlConfig, BadFieldNamesFileAndField) {
   fs::remove(path);
 }
 
+// The side sector must have a width: equal angles, or the bounds swapped, are refused
+// naming the upper bound; a sector a hair wide is taken.
+TEST(ControlConfig, TheSideSectorMustBeWide) {
+  for (const std::string angles : {"{side_min_angle: 1.2, side_max_angle: 1.2}",
+                                   "{side_min_angle: 1.4, side_max_angle: 1.2}"}) {
+    const std::string path = writeTemp("ctl_side.yaml", "scan: " + angles + "\n");
+    try {
+      loadControlConfig(path);
+      ADD_FAILURE() << "accepted " << angles;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "scan.side_max_angle") << angles;
+    }
+    fs::remove(path);
+  }
+  const std::string path =
+      writeTemp("ctl_side.yaml", "scan: {side_min_angle: 1.2, side_max_angle: 1.2001}\n");
+  EXPECT_NEAR(loadControlConfig(path).controller.scan.side_max_angle, 1.2001, 1e-12);
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace marblebot::control

@@ -120,5 +120,32 @@ TEST(OccupancyMapProperties, ABeamTouchesTheCellsItsSegmentCrossesAndHitsOnlyIts
   EXPECT_GT(from_outside, 30);
 }
 
+// A return whose cell lies on the map's west or south edge (the end exactly at x or y = 0
+// of the map's frame, in binary-exact numbers) is in the map: that border cell is hit.
+TEST(OccupancyMapProperties, AReturnOnTheMapsWestOrSouthEdgeHitsTheBorderCell) {
+  OccupancyConfig config;
+  config.resolution = 0.125;
+  config.origin = Vec2(0.0, 0.0);
+  config.width = 32;
+  config.height = 24;
+  config.hit_depth = 0.25;
+  struct Case {
+    double angle;
+    float range;
+    int col, row;
+  };
+  // From (2, 1): west 1.75 + 0.25 to x = 0; south 0.75 + 0.25 to y = 0.
+  for (const Case& c : {Case{M_PI, 1.75f, 0, 8}, Case{-M_PI / 2, 0.75f, 16, 0}}) {
+    OccupancyMap map(config);
+    Scan scan;
+    scan.angle_min = c.angle;
+    scan.angle_increment = 0.01;
+    scan.range_max = 3.0;
+    scan.ranges = {c.range};
+    map.integrate(scan, Pose2D{2.0, 1.0, 0.0});
+    EXPECT_NEAR(map.logOdds(c.col, c.row), config.hit, 1e-6) << "angle " << c.angle;
+  }
+}
+
 }  // namespace
 }  // namespace marblebot::perception
