@@ -61,7 +61,8 @@ int mergeSmallRooms(cv::Mat& labels, int count, int min_cells);
 // Bormann's per-room scores of a segmentation against ground-truth labels (both CV_32S
 // or CV_8U, same size; 0 = no room, ignored in both). Recall of a true room: the share of
 // it covered by the one segment that overlaps it most; precision of a segment: the share
-// of it inside the one true room it overlaps most. Averages are over rooms (unweighted).
+// of it inside the one true room it overlaps most (the lower label among equals). Averages
+// are over rooms (unweighted).
 struct SegmentationScore {
   struct Entry {
     int label = 0;

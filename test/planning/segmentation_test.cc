@@ -141,6 +141,12 @@ TEST(SegmentationScore, BormannsPerRoomRecallAndPrecision) {
   cv::Mat walls = truth.clone();
   walls.col(0).setTo(0);
   EXPECT_EQ(scoreSegmentation(seg, walls).true_rooms, 2);
+  // A room split evenly between two segments matches the lower label.
+  cv::Mat halves(10, 40, CV_32S, cv::Scalar(4));
+  halves(cv::Rect(0, 0, 20, 10)).setTo(3);
+  const auto even = scoreSegmentation(halves, cv::Mat(10, 40, CV_32S, cv::Scalar(1)));
+  EXPECT_EQ(even.recall[0].best_match, 3);
+  EXPECT_DOUBLE_EQ(even.recall[0].value, 0.5);
 }
 
 TEST(SegmentationScore, ImagesOfDifferentSizesOrTypesAreRefused) {
