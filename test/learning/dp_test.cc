@@ -67,6 +67,18 @@ TEST(Heuristic, AWalkTakesTheShortestOfParallelDoors) {
     EXPECT_NEAR(walk.discounted_return, mdp.reward(0, shortest, visited), 1e-12) << target;
     EXPECT_EQ(walk.moves, (std::vector<int>{spec.labels[target]}));
   }
+  // Two moves: the returns are the rewards' sum, and their sum discounted once per move.
+  std::vector<bool> visited = {true, false, false};
+  const double first = mdp.reward(0, 0, visited);
+  visited[1] = true;
+  int on = -1;  // the move from room 1 to room 2
+  for (int k = 0; k < mdp.degree(1); ++k) on = mdp.neighbour(1, k) == 2 ? k : on;
+  ASSERT_GE(on, 0);
+  const double second = mdp.reward(1, on, visited);
+  const ml::Rollout both = ml::walkOrder(mdp, {1, 2});
+  EXPECT_NEAR(both.undiscounted_return, first + second, 1e-12);
+  EXPECT_NEAR(both.discounted_return, first + mdp.gamma() * second, 1e-12);
+  EXPECT_EQ(both.order, (std::vector<int>{1, 2, 3}));  // the start first
 }
 
 // On the seed's five rooms the optimum needs a move back through a visited room
