@@ -74,6 +74,22 @@ TEST_F(SimConfigTest, ValuesOnTheirStatedBoundsLoad) {
             std::string::npos);
   EXPECT_EQ(errorOf("lidar: { beams: 2 }"), "no error");
   EXPECT_NE(errorOf("lidar: { beams: 1 }").find("lidar.beams: must be >= 2"), std::string::npos);
+  const std::vector<std::pair<std::string, std::string>> bounds = {
+      {"lidar: { range_min: 0 }", "lidar: { range_min: -0.01 }"},
+      {"lidar: { noise_sigma: 0 }", "lidar: { noise_sigma: -0.001 }"},
+      {"marbles: { start_keepout: 0 }", "marbles: { start_keepout: -0.1 }"},
+      {"drive: { max_linear: 1.5, reject_linear: 1.5 }",
+       "drive: { max_linear: 1.5, reject_linear: 1.49 }"},
+      {"drive: { max_angular: 2.5, reject_angular: 2.5 }",
+       "drive: { max_angular: 2.5, reject_angular: 2.49 }"},
+      {"camera: { width: 1, height: 1 }", "camera: { width: 0 }"},
+      {"camera: { width: 4096, height: 4096 }", "camera: { height: 4097 }"},
+      {"camera: { hfov: 3.09 }", "camera: { hfov: 3.1 }"},
+  };
+  for (const auto& [on_bound, past_it] : bounds) {
+    EXPECT_EQ(errorOf(on_bound), "no error") << on_bound;
+    EXPECT_NE(errorOf(past_it), "no error") << past_it;
+  }
 }
 
 }  // namespace
