@@ -167,6 +167,22 @@ TEST(LidarTest, GrazingRaysMatchAnalytic) {
   }
 }
 
+// A marble whose near side is within range is seen though its centre is beyond it; one
+// whose near side is beyond range is not (no walls: the marble alone). The beam at 0.4 m
+// cuts a 0.5 m marble in a circle of radius √(0.5² − 0.1²).
+TEST(LidarTest, AMarbleIsSeenUpToMaxRangeByItsNearSide) {
+  const double section = std::sqrt(0.25 - 0.01);
+  for (const double centre : {7.5, 8.3, 8.45, 8.6, 9.5}) {
+    const Scene scene{nullptr, 2.0, {{1, Vec2(centre, 0.0), 0.5}}};
+    const double range = castRay(scene, Vec2::Zero(), Vec2(1.0, 0.0), 0.4, 8.0);
+    if (centre - section <= 8.0) {
+      EXPECT_NEAR(range, centre - section, 1e-9) << "centre " << centre;
+    } else {
+      EXPECT_EQ(range, std::numeric_limits<double>::infinity()) << "centre " << centre;
+    }
+  }
+}
+
 // A wall drawn in the image as a diagonal line of cells touches itself only at cell
 // corners. A beam through such a corner passes between two wall cells with no free face
 // between them: the traversal steps one axis at a time (the row first on a tie), so it
