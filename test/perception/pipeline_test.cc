@@ -111,6 +111,16 @@ TEST_F(PipelineConfigFile, BadValuesNameTheFileAndTheKey) {
   expectError("map: {origin: here}\n", "map.origin", "expected a list of 2 numbers");
   expectError("map: {width: 0}\n", "map", "width");
   expectError("map: {resolution: 0}\n", "map", "resolution");
+  expectError("map: {height: 0}\n", "map", "width");
+  expectError("map: {width: 10000, height: 5001}\n", "map", "5e7");
+}
+
+// The stated bounds are inclusive: a map of one cell, or of exactly 5e7, and one expected
+// beam load.
+TEST_F(PipelineConfigFile, ValuesOnTheirBoundsLoad) {
+  EXPECT_EQ(loadPipelineConfig(write("map: {width: 1, height: 1}\n")).map.width, 1);
+  EXPECT_EQ(loadPipelineConfig(write("map: {width: 10000, height: 5000}\n")).map.height, 5000);
+  EXPECT_EQ(loadPipelineConfig(write("expected_beams: 1\n")).expected_beams, 1);
 }
 
 TEST_F(PipelineConfigFile, UnreadableOrNotYaml) {
