@@ -212,5 +212,35 @@ TEST_F(BadWorld, ThresholdsAtTheirBoundsAreAccepted) {
   EXPECT_NO_THROW(loadWorld(file));
 }
 
+// Each bound the loader states is inclusive where it says so: on the bound loads, one
+// step past it is refused naming the field.
+TEST_F(BadWorld, FieldsOnTheirBoundsLoadAndOnePastThemAreRefused) {
+  writeValidWorld();
+  const std::string base =
+      "image: map.png\nresolution: 0.1\norigin: [0, 0, 0]\nrooms: rooms.png\n"
+      "robot: {start: [0.5, 1, 0]}\n";
+  struct Bound {
+    std::string on, past, field;
+  };
+  const Bound bounds[] = {
+      {"marbles: {count: 0}\n", "marbles: {count: -1}\n", "marbles.count"},
+      {"marbles: {count: 1, radius: 0.2, spawn_weights: {1: 0, 2: 1}}\n",
+       "marbles: {count: 1, radius: 0.2, spawn_weights: {1: -0.001, 2: 1}}\n",
+       "marbles.spawn_weights.1"},
+      {"occupied_thresh: 0.5\nfree_thresh: 0.5\nmarbles: {count: 0}\n",
+       "occupied_thresh: 0.5\nfree_thresh: 0.51\n", "free_thresh"},
+      {"occupied_thresh: 1.0\nfree_thresh: 0.2\nmarbles: {count: 0}\n",
+       "occupied_thresh: 1.01\nfree_thresh: 0.2\n", "occupied_thresh"},
+      {"negate: 0\nmarbles: {count: 0}\n", "negate: 2\n", "negate"},
+      {"marbles: {count: 0}\n", "occupied_thresh: 0.65\nfree_thresh: -0.01\n", "free_thresh"},
+  };
+  for (const Bound& b : bounds) {
+    const auto on = writeText("on.yaml", base + b.on);
+    EXPECT_NO_THROW(loadWorld(on)) << b.on;
+    const auto past = writeText("past.yaml", base + b.past);
+    EXPECT_EQ(loadError(past).field(), b.field) << b.past;
+  }
+}
+
 }  // namespace
 }  // namespace marblebot
