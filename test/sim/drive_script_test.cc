@@ -53,6 +53,11 @@ TEST(DriveScriptTest, MeanOverATickKeepsTheAngle) {
   EXPECT_NEAR(distance, 1.0, 1e-12);
   // A tick inside one segment is that segment's command.
   EXPECT_DOUBLE_EQ(scriptCommandOver(s, 1.0, 0.1).angular, 0.5);
+  // A tick of no length is the command at its start, across a segment's end too.
+  for (const double t : {1.0, 3.14159, 3.2}) {
+    EXPECT_DOUBLE_EQ(scriptCommandOver(s, t, 0.0).angular, scriptCommandAt(s, t).angular) << t;
+    EXPECT_DOUBLE_EQ(scriptCommandOver(s, t, 0.0).linear, scriptCommandAt(s, t).linear) << t;
+  }
 }
 
 TEST(DriveScriptTest, BadScriptsAreInputErrors) {
