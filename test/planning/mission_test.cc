@@ -401,6 +401,13 @@ TEST_F(SmallWorld, ACandidateThatLeavesMarblesIsForgottenAndTheSearchGoesOn) {
           mission.onMarbles(utime, {{9, phantom, false}});
       });
   EXPECT_TRUE(anyLine(run.log, "marble 9 at (-2.00, -3.00) left MARBLES: forgotten"));
+  // Forgotten as soon as it has been missing for marble_forget (2 s: the tick after 2 s
+  // past its last sighting at tick 29), not later by some other way.
+  int forgotten_at = -1;
+  for (std::size_t k = 0; k < run.steps.size() && forgotten_at < 0; ++k) {
+    if (anyLine(run.steps[k].log, "left MARBLES: forgotten")) forgotten_at = static_cast<int>(k);
+  }
+  EXPECT_EQ(forgotten_at, 29 + 21);
   for (const MissionStep& s : run.steps) EXPECT_NE(s.goal.kind, GoalKind::kMarble);
   EXPECT_EQ(mission.status().state, "done");
   EXPECT_EQ(mission.status().rooms_searched.size(), 2u);
