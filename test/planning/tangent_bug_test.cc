@@ -99,6 +99,23 @@ TEST(TangentBug, ARangeStepOfTheJumpIsAnEdgeAndASmallerOneIsNot) {
   EXPECT_LT(std::abs(std::atan2(below.y(), below.x())), 1e-9) << below.transpose();
 }
 
+// Within the goal tolerance the bug has arrived: its step is the goal itself, final, at the
+// goal tolerance, and it stays arrived.
+TEST(TangentBug, AtTheGoalItsStepIsTheFinalGoal) {
+  const sim::LidarConfig lidar;
+  const TangentBugConfig config;
+  const Vec2 goal(0.5 * config.goal_tolerance, 0.0);
+  TangentBug bug(config, goal);
+  for (int k = 0; k < 2; ++k) {
+    const BugStep step =
+        bug.step(sim::makeLaserScan(lidar, std::vector<float>(lidar.beams, 5.0f)), Pose2D{});
+    EXPECT_EQ(step.mode, BugMode::kArrived);
+    EXPECT_TRUE(step.final);
+    EXPECT_EQ(step.waypoint, goal);
+    EXPECT_EQ(step.tolerance, config.goal_tolerance);
+  }
+}
+
 // 24 m × 14 m (0.2 m cells) with a 2 m × 6 m block across the straight line.
 GridMap convexMap() {
   auto rows = boxRows(120, 70);
