@@ -274,5 +274,30 @@ TEST(Pipeline, UsesTheSweepsMountHeight) {
   EXPECT_TRUE(Pipeline().processScan(0, scan, Pose2D{}).marbles.empty());
 }
 
+// A marble's beams are left out of the map (a marble is no wall): no cell on or around it
+// is marked occupied, while the wall beside its shadow is.
+TEST(Pipeline, AMarblesBeamsAreLeftOutOfTheMap) {
+  const double section = std::sqrt(0.25 - 0.01);  // a 0.5 m marble cut 0.4 m up
+  const Scan scan =
+      testing::makeScan({{{{5.0, -10.0}, {5.0, 10.0}}}, {{Vec2(2.5, 0.0), section}}}, Pose2D{});
+  Pipeline pipeline;
+  const ScanResult result = pipeline.processScan(0, scan, Pose2D{});
+  ASSERT_EQ(result.marbles.size(), 1u);
+  const OccupancyMap& map = pipeline.map();
+  int on_marble = 0, wall = 0;
+  for (int r = 0; r < map.height(); ++r) {
+    for (int c = 0; c < map.width(); ++c) {
+      const Vec2 at = map.config().origin + (Vec2(c, r) + Vec2(0.5, 0.5)) * map.config().resolution;
+      const bool occupied = map.known(c, r) && map.logOdds(c, r) > 0.0;
+      if ((at - Vec2(2.5, 0.0)).norm() < section + 0.15) on_marble += occupied;
+      // The wall either side of the marble's shadow (|y| < 1).
+      if (std::abs(at.x() - 5.0) < 0.1 && std::abs(at.y()) > 1.2 && std::abs(at.y()) < 4.0)
+        wall += occupied;
+    }
+  }
+  EXPECT_EQ(on_marble, 0);
+  EXPECT_GT(wall, 10);
+}
+
 }  // namespace
 }  // namespace marblebot::perception
