@@ -53,6 +53,16 @@ TEST(CircleFit, KasaRejectsTooFewAndCollinearPoints) {
   EXPECT_FALSE(fitCircleKasa(std::vector<Vec2>{}).has_value());
   const std::vector<Vec2> line{{0, 0}, {1, 1}, {2, 2}, {3, 3}};
   EXPECT_FALSE(fitCircleKasa(line).has_value());
+  // Lines along either axis, and all points in one place: each pivot of the normal
+  // equations can be the one that vanishes.
+  for (const std::vector<Vec2>& degenerate :
+       {std::vector<Vec2>{{2, -1}, {2, 0}, {2, 1}, {2, 3}},
+        std::vector<Vec2>{{-1, 5}, {0, 5}, {4, 5}}, std::vector<Vec2>{{1, 1}, {1, 1}, {1, 1}}}) {
+    EXPECT_FALSE(fitCircleKasa(degenerate).has_value()) << degenerate.front().transpose();
+  }
+  EXPECT_FALSE(
+      solveKasaNormalEquations(Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero(), Vec2::Zero())
+          .has_value());
   const std::vector<Vec2> three{{1, 0}, {0, 1}, {-1, 0}};
   const auto c = fitCircleKasa(three);
   ASSERT_TRUE(c.has_value()) << "three points make a circle";
