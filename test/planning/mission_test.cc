@@ -617,6 +617,48 @@ TEST_F(SmallWorld, TheDistanceIsTheLengthOfThePosesPath) {
   EXPECT_GT(checked, 50);
 }
 
+// A viewpoint counts as reached within viewpoint_tolerance (0.6 m) of it, though the
+// approach aims for half that: on bigworld the robot, put 0.45 m short of the first viewpoint it
+// comes near (on the last leg of the approach, facing back so that the viewpoint's far side stays
+// unseen), moves on to another goal at once; put 0.75 m short, it still heads for the viewpoint.
+TEST(MissionViewpoints, AViewpointIsReachedWithinItsTolerance) {
+  const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/bigworld.yaml");
+  const RoomGraph rooms = buildRoomGraph(world);
+  const auto planner = makePathPlanner(world.grid, PlannerConfig{});
+  MissionConfig config;
+  config.min_gain = 0.0;  // a viewpoint with anything left unseen stays worth reaching
+  const double final_tolerance = 0.5 * config.viewpoint_tolerance;
+  // Drives until 0.75–0.85 m from a viewpoint on its final approach; then steps once from
+  // `short_by` short of it. Returns that step's goal, and the viewpoint.
+  auto goalFrom = [&](double short_by) -> std::pair<MissionGoal, Vec2> {
+    Mission mission(rooms, *planner, config);
+    Pose2D pose = world.robot_start;
+    for (int k = 0; k < 2000; ++k) {
+      const MissionStep s = mission.step(k * kTick, pose);
+      const Vec2 robot(pose.x, pose.y), d = s.goal.position - robot;
+      const bool final_approach =
+          s.goal.kind == GoalKind::kWaypoint && s.goal.tolerance == final_tolerance;
+      if (final_approach && d.norm() <= 0.85) {
+        const Vec2 back = -d.normalized(), at = s.goal.position + short_by * back;
+        const Pose2D put{at.x(), at.y(), std::atan2(back.y(), back.x())};
+        const MissionStep after = mission.step((k + 1) * kTick, put);
+        return {after.goal, s.goal.position};
+      }
+      if (d.norm() > 1e-9) {
+        const Vec2 next = robot + std::min(0.1, d.norm()) * d.normalized();
+        pose = {next.x(), next.y(), std::atan2(d.y(), d.x())};
+      }
+    }
+    ADD_FAILURE() << "no final approach to a viewpoint";
+    return {};
+  };
+  const auto [far_goal, viewpoint] = goalFrom(0.75);
+  EXPECT_LT((far_goal.position - viewpoint).norm(), 1e-9) << "0.75 m short: still heading there";
+  const auto [near_goal, same_viewpoint] = goalFrom(0.45);
+  ASSERT_LT((same_viewpoint - viewpoint).norm(), 1e-9);
+  EXPECT_GT((near_goal.position - viewpoint).norm(), 0.1) << "0.45 m short: reached";
+}
+
 TEST_F(SmallWorld, TheTimeBudgetEndsTheMissionAsFailed) {
   MissionConfig config;
   config.time_budget = 5.0;
