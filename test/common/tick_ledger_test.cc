@@ -84,6 +84,12 @@ TEST(DurationSamples, NearestRankQuantiles) {
   EXPECT_DOUBLE_EQ(samples.quantile(0.99), 99.0);
   EXPECT_DOUBLE_EQ(samples.quantile(1.0), 100.0);
   EXPECT_DOUBLE_EQ(samples.mean(), 50.5);
+  // The same values in a scrambled order (i · 37 mod 101 runs over 1..100).
+  DurationSamples scrambled;
+  for (int i = 1; i <= 100; ++i) scrambled.add(i * 37 % 101);
+  for (const double q : {0.01, 0.25, 0.5, 0.9, 0.99, 1.0}) {
+    EXPECT_DOUBLE_EQ(scrambled.quantile(q), samples.quantile(q)) << q;
+  }
 }
 
 TEST(TickTiming, EndTickClosesTheComputeSinceThePreviousOne) {
