@@ -43,6 +43,13 @@ TEST(Progress, LastLineSaysDoneOnceAndFinishAddsNothing) {
   EXPECT_EQ(h.out.str(), "eval: 3/3 runs, 100 %, 0:10 elapsed, done; all three\n");
 }
 
+// Nothing to do (a total of 0): done at once, with no share of the total to give.
+TEST(Progress, ATotalOfNoneIsDoneWithoutAShare) {
+  Harness h;
+  Progress p = h.make(0);
+  EXPECT_EQ(p.status(), "0/0 trials, 0:00 elapsed, done");
+}
+
 TEST(Progress, NotesWithoutAProgressLineStillGetALine) {
   Harness h;
   Progress p = h.make(20);
