@@ -233,6 +233,30 @@ TEST(CameraConfirmation, OneBeamInFrontAtEitherEndOfTheSpanHidesIt) {
   }
 }
 
+// A sweep that ends on the beam just before a candidate's span (a narrower lidar, or
+// the span just past its edge) cannot tell whether the view is clear: the camera's misses
+// do not count. One beam more, and they do.
+TEST(CameraConfirmation, ASweepEndingJustBeforeTheCandidateSaysNothing) {
+  const Vec2 marble(4.0, 0.3);
+  const Scan open = testing::makeScan({{}, {{marble, 0.49}}}, Pose2D{});
+  const Vec2 to = marble - open.mount;
+  const double half = 0.5 * std::asin(0.49 / to.norm());
+  const int first = static_cast<int>(
+      std::ceil((std::atan2(to.y(), to.x()) - half - open.angle_min) / open.angle_increment));
+  for (const int beams : {first, first + 1}) {
+    Scan scan = open;
+    scan.ranges.resize(static_cast<std::size_t>(beams));  // the sweep's last beam: beams − 1
+    MarbleFusion fusion;
+    for (int t = 0; t < 2; ++t) {
+      fusion.addDetections(t, {seen(marble.x(), marble.y())});
+      fusion.checkScan(t, scan, Pose2D{});
+    }
+    for (int f = 0; f < 3; ++f) fusion.checkFrame(kCamera, Pose2D{});
+    ASSERT_EQ(fusion.tracks().size(), 1u);
+    EXPECT_EQ(fusion.tracks()[0].camera_misses, beams == first ? 0 : 3) << beams << " beams";
+  }
+}
+
 TEST(CameraConfirmation, AConfirmedMarbleStaysConfirmedWhenTheCameraLosesIt) {
   MarbleFusion fusion;
   const Scan arc = testing::makeScan({{}, {{Vec2(4, 0), 0.49}}}, Pose2D{});
