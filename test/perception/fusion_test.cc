@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "perception/marble_fusion.h"
@@ -204,6 +205,28 @@ TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
   }
 }
 
+// The beams of a candidate's span in `scan`, as the fusion takes them: within half its
+// angular radius (a 0.5 m marble) of its bearing.
+std::pair<int, int> beamSpan(const Scan& scan, const Vec2& marble) {
+  const Vec2 to = marble - scan.mount;
+  const double bearing = std::atan2(to.y(), to.x());
+  const double half = 0.5 * std::asin(0.5 / to.norm());
+  return {static_cast<int>(std::ceil((bearing - half - scan.angle_min) / scan.angle_increment)),
+          static_cast<int>(std::floor((bearing + half - scan.angle_min) / scan.angle_increment))};
+}
+
+// The camera's misses of a candidate at `marble` after two sweeps `scan` and three frames.
+int cameraMissesWith(const Scan& scan, const Vec2& marble) {
+  MarbleFusion fusion;
+  for (int t = 0; t < 2; ++t) {
+    fusion.addDetections(t, {seen(marble.x(), marble.y())});
+    fusion.checkScan(t, scan, Pose2D{});
+  }
+  for (int f = 0; f < 3; ++f) fusion.checkFrame(kCamera, Pose2D{});
+  EXPECT_EQ(fusion.tracks().size(), 1u);
+  return fusion.tracks().empty() ? -1 : fusion.tracks()[0].camera_misses;
+}
+
 // The sweep tells whether the camera's view of a candidate is clear on the beams within half
 // its angular radius of its bearing: one of them returning from in front of it, the first or
 // the last, is enough to say nothing (a post in front), and then the camera's misses do not
@@ -211,25 +234,12 @@ TEST(CameraConfirmation, NoEvidenceWhereTheCameraCouldNotSee) {
 TEST(CameraConfirmation, OneBeamInFrontAtEitherEndOfTheSpanHidesIt) {
   const Vec2 marble(4.0, 0.3);
   const Scan open = testing::makeScan({{}, {{marble, 0.49}}}, Pose2D{});
-  const Vec2 to = marble - open.mount;
-  const double bearing = std::atan2(to.y(), to.x());
-  const double half = 0.5 * std::asin(0.5 / to.norm());
-  const int first =
-      static_cast<int>(std::ceil((bearing - half - open.angle_min) / open.angle_increment));
-  const int last =
-      static_cast<int>(std::floor((bearing + half - open.angle_min) / open.angle_increment));
+  const auto [first, last] = beamSpan(open, marble);
   ASSERT_GT(last, first + 1);
   for (const int beam : {first, last, -1}) {
     Scan scan = open;
     if (beam >= 0) scan.ranges[static_cast<std::size_t>(beam)] = 2.0f;
-    MarbleFusion fusion;
-    for (int t = 0; t < 2; ++t) {
-      fusion.addDetections(t, {seen(marble.x(), marble.y())});
-      fusion.checkScan(t, scan, Pose2D{});
-    }
-    for (int f = 0; f < 3; ++f) fusion.checkFrame(kCamera, Pose2D{});
-    ASSERT_EQ(fusion.tracks().size(), 1u);
-    EXPECT_EQ(fusion.tracks()[0].camera_misses, beam >= 0 ? 0 : 3) << "beam " << beam;
+    EXPECT_EQ(cameraMissesWith(scan, marble), beam >= 0 ? 0 : 3) << "beam " << beam;
   }
 }
 
@@ -239,21 +249,11 @@ TEST(CameraConfirmation, OneBeamInFrontAtEitherEndOfTheSpanHidesIt) {
 TEST(CameraConfirmation, ASweepEndingJustBeforeTheCandidateSaysNothing) {
   const Vec2 marble(4.0, 0.3);
   const Scan open = testing::makeScan({{}, {{marble, 0.49}}}, Pose2D{});
-  const Vec2 to = marble - open.mount;
-  const double half = 0.5 * std::asin(0.49 / to.norm());
-  const int first = static_cast<int>(
-      std::ceil((std::atan2(to.y(), to.x()) - half - open.angle_min) / open.angle_increment));
+  const int first = beamSpan(open, marble).first;
   for (const int beams : {first, first + 1}) {
     Scan scan = open;
     scan.ranges.resize(static_cast<std::size_t>(beams));  // the sweep's last beam: beams − 1
-    MarbleFusion fusion;
-    for (int t = 0; t < 2; ++t) {
-      fusion.addDetections(t, {seen(marble.x(), marble.y())});
-      fusion.checkScan(t, scan, Pose2D{});
-    }
-    for (int f = 0; f < 3; ++f) fusion.checkFrame(kCamera, Pose2D{});
-    ASSERT_EQ(fusion.tracks().size(), 1u);
-    EXPECT_EQ(fusion.tracks()[0].camera_misses, beams == first ? 0 : 3) << beams << " beams";
+    EXPECT_EQ(cameraMissesWith(scan, marble), beams == first ? 0 : 3) << beams << " beams";
   }
 }
 
