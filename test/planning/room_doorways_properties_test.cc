@@ -14,29 +14,10 @@
 
 #include "common/rng.h"
 #include "planning/room_doorways.h"
+#include "test/planning/room_test_support.h"
 
 namespace marblebot::planning {
 namespace {
-
-// Labels 0..rooms on a w × h image: rectangles of random rooms painted over each other,
-// then a sprinkling of 0 (walls) so that some boundaries break into several stretches.
-cv::Mat drawLabels(std::mt19937_64& rng, int w, int h, int rooms) {
-  cv::Mat labels(h, w, CV_32S, cv::Scalar(0));
-  for (int k = 0; k < 3 * rooms; ++k) {
-    const int x = static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(w)));
-    const int y = static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(h)));
-    const int rw = 1 + static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(w - x)));
-    const int rh = 1 + static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(h - y)));
-    const int label = 1 + static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(rooms)));
-    labels(cv::Rect(x, y, rw, rh)).setTo(label);
-  }
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      if (uniform01(rng) < 0.08) labels.at<int>(r, c) = 0;
-    }
-  }
-  return labels;
-}
 
 struct Stretch {
   int room_a, room_b;
@@ -107,7 +88,8 @@ TEST(DrawnLabels, DoorwaysAreTheBoundarysStretchesInOrder) {
   for (int trial = 0; trial < 60; ++trial) {
     const int w = 3 + static_cast<int>(uniformIndex(rng, 20));
     const int h = 3 + static_cast<int>(uniformIndex(rng, 20));
-    const cv::Mat labels = drawLabels(rng, w, h, 2 + trial % 5);
+    const int rooms = 2 + trial % 5;
+    const cv::Mat labels = testing::paintedLabels(rng, w, h, rooms, 3 * rooms, 0.08);
     const double res = 0.1 + 0.1 * (trial % 3);
     const Vec2 origin(uniform01(rng) - 0.5, uniform01(rng) - 0.5);
     const GridMap grid(w, h, res, origin, std::vector<Cell>(w * h, Cell::kFree));

@@ -3,16 +3,40 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "common/grid_map.h"
+#include "common/rng.h"
 #include "common/world.h"
 
 namespace marblebot::planning::testing {
 
 inline constexpr const char* kProjectWorlds[] = {"smallworld", "fiveroom", "bigworld"};
+
+// Labels 0..labels on a w × h image (CV_32S) for the property tests: `rectangles` of
+// random labels painted over each other (a label may end up in several pieces, or in none),
+// then each cell set to 0 with probability `zero_share`.
+inline cv::Mat paintedLabels(std::mt19937_64& rng, int w, int h, int labels, int rectangles,
+                             double zero_share) {
+  auto below = [&](int n) {
+    return static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(n)));
+  };
+  cv::Mat out(h, w, CV_32S, cv::Scalar(0));
+  for (int k = 0; k < rectangles; ++k) {
+    const int x = below(w), y = below(h);
+    const int rw = 1 + below(w - x), rh = 1 + below(h - y);
+    out(cv::Rect(x, y, rw, rh)).setTo(1 + below(labels));
+  }
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      if (uniform01(rng) < zero_share) out.at<int>(r, c) = 0;
+    }
+  }
+  return out;
+}
 
 inline std::string projectPath(const std::string& relative) {
   return std::string(MARBLEBOT_SOURCE_DIR) + "/" + relative;

@@ -212,23 +212,6 @@ TEST_P(DrawnBuilding, WithNoMergingEachCellGoesToASeedNearestAlongTheFloor) {
   }
 }
 
-// Labels 0..count on a w × h image: rectangles of random labels painted over each other
-// (a label may end up in several pieces, or in none), some cells 0.
-cv::Mat drawRoomLabels(std::mt19937_64& rng, int w, int h, int count) {
-  cv::Mat labels(h, w, CV_32S, cv::Scalar(0));
-  for (int k = 0; k < 2 * count; ++k) {
-    const int x = draw(rng, 0, w - 1), y = draw(rng, 0, h - 1);
-    const int rw = draw(rng, 1, w - x), rh = draw(rng, 1, h - y);
-    labels(cv::Rect(x, y, rw, rh)).setTo(draw(rng, 1, count));
-  }
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      if (uniform01(rng) < 0.05) labels.at<int>(r, c) = 0;
-    }
-  }
-  return labels;
-}
-
 // What the merge promises, on drawn label images: walls stay walls and rooms stay rooms;
 // each room goes whole into one room; two rooms of min_cells or more never merge; a room
 // left below min_cells touches no other room; the result is numbered 1..n in image order.
@@ -237,7 +220,7 @@ TEST(MergeSmallRooms, DrawnLabelImages) {
   int merged = 0, islands = 0;
   for (int trial = 0; trial < 80; ++trial) {
     const int w = draw(rng, 4, 30), h = draw(rng, 4, 30), count = draw(rng, 2, 9);
-    const cv::Mat before = drawRoomLabels(rng, w, h, count);
+    const cv::Mat before = testing::paintedLabels(rng, w, h, count, 2 * count, 0.05);
     const int min_cells = draw(rng, 2, 60);
     cv::Mat after = before.clone();
     const int n = mergeSmallRooms(after, count, min_cells);
