@@ -51,6 +51,11 @@ Blob blueBlob(const RgbImage& image) {
   return b;
 }
 
+// Pixel (u, v)'s ray in the camera frame (X forward, Y left, Z up), at unit depth.
+Eigen::Vector3d pixelRay(const CameraConfig& config, int u, int v) {
+  return {1.0, -(u - config.cx()) / config.fx(), -(v - config.cy()) / config.fy()};
+}
+
 // Half the extent of a sphere's image along one axis, from the two tangent planes through
 // that axis (the sphere's exact projection): depth `along`, offset `across`.
 double projectedHalfExtent(double along, double across, double radius, double focal) {
@@ -144,8 +149,7 @@ TEST(CameraTest, AMarblesShadeIsLambertPlusAmbientRounded) {
         for (int u = 0; u < config.width; ++u) {
           const std::size_t i = static_cast<std::size_t>(v) * config.width + u;
           if (truth.marble_id[i] != 1) continue;
-          const Eigen::Vector3d ray(1.0, -(u - config.cx()) / config.fx(),
-                                    -(v - config.cy()) / config.fy());
+          const Eigen::Vector3d ray = pixelRay(config, u, v);
           const Eigen::Vector3d normal = (truth.depth[i] * ray - centre) / r;
           const double shade = 0.3 + 0.7 * std::max(0.0, normal.dot(light));
           const int expected = static_cast<int>(std::lround(204.0 * shade));
@@ -428,8 +432,7 @@ int pixelsOnTheSphere(const CameraConfig& config, const Eigen::Vector3d& centre,
   int covered = 0;
   for (int v = 0; v < config.height; ++v) {
     for (int u = 0; u < config.width; ++u) {
-      const Eigen::Vector3d ray(1.0, -(u - config.cx()) / config.fx(),
-                                -(v - config.cy()) / config.fy());
+      const Eigen::Vector3d ray = pixelRay(config, u, v);
       const double t = ray.dot(centre) / ray.squaredNorm();
       covered += t > 0 && (t * ray - centre).norm() < r;
     }
