@@ -144,9 +144,8 @@ cv::Mat floorClearance(const cv::Mat& floor, double resolution) {
 
 }  // namespace
 
-// Merges each room smaller than min_cells into the neighbour it shares the longest
-// 4-neighbour boundary with (smallest rooms first), then renumbers 1..n by first cell in
-// image order. Returns n.
+// planning/segmentation.h says what it promises; ties go to the lower label because
+// `shared` is ordered by label and only a longer boundary replaces the best.
 int mergeSmallRooms(cv::Mat& labels, int count, int min_cells) {
   std::vector<bool> island(static_cast<std::size_t>(count) + 1, false);
   for (;;) {
