@@ -52,7 +52,8 @@ class GridColliderTest : public marblebot::testing::SimWorldTest {
  protected:
   // A 15 m walled square at 0.05 m/px (walls 2 px) with extra occupied pixels at world
   // points; border = false leaves the image's edge free (outside the image is wall).
-  World world(const std::vector<Vec2>& posts = {}, bool border = true, double wall_x = 0.0) {
+  World world(const std::vector<Vec2>& posts = {}, bool border = true, double wall_x = 0.0,
+              double heading = 0.0) {
     cv::Mat image(kSize, kSize, CV_8U, cv::Scalar(254));
     if (border) cv::rectangle(image, cv::Rect(0, 0, kSize, kSize), cv::Scalar(0), 2);
     const double half = 0.5 * kSize * kRes;
@@ -69,8 +70,8 @@ class GridColliderTest : public marblebot::testing::SimWorldTest {
     return loadWorld(
         writeText("grid.yaml", "image: grid.png\nresolution: 0.05\norigin: [" +
                                    std::to_string(-half) + ", " + std::to_string(-half) +
-                                   ", 0.0]\nwall_height: 2.0\nrobot: { start: [0.0, 0.0, 0.0] }\n"
-                                   "marbles: { count: 0 }\n"));
+                                   ", 0.0]\nwall_height: 2.0\nrobot: { start: [0.0, 0.0, " +
+                                   std::to_string(heading) + "] }\nmarbles: { count: 0 }\n"));
   }
 
   static SimConfig config(bool grid = true) {
@@ -126,6 +127,25 @@ TEST_F(GridColliderTest, DrivingIntoAWallIsOneCollisionAndStopsAtIt) {
   EXPECT_LT(sim.truePose().x, 2.9 - 0.2225 + 0.01);
   EXPECT_GT(sim.truePose().x, 2.9 - 0.2225 - 0.05);
   EXPECT_LT(sim.physics().tilt(), 0.3);
+}
+
+// The border's inner faces 7.4 m away on every side: heading east, north, west or south
+// the robot stops the same distance short of the face, each time with one collision (the
+// grid is looked up in a window around the chassis, which must reach past it on every
+// side).
+TEST_F(GridColliderTest, EveryWayIntoTheBorderStopsTheSameDistanceShort) {
+  const double face = 7.5 - 2 * kRes;
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    SCOPED_TRACE(::testing::Message() << "heading " << 90 * quarter << " degrees");
+    const double heading = 0.5 * std::numbers::pi * quarter;
+    Simulator sim(world({}, true, 0.0, heading), config(), 1);
+    hold(sim, {1.0, 0.0}, 10.0);
+    EXPECT_EQ(sim.wallCollisions(), 1);
+    const Pose2D p = sim.truePose();
+    const double along = p.x * std::cos(heading) + p.y * std::sin(heading);
+    EXPECT_LT(along, face - 0.2225 + 0.01);
+    EXPECT_GT(along, face - 0.2225 - 0.05);
+  }
 }
 
 TEST_F(GridColliderTest, ASinglePixelPostStopsTheRobot) {
