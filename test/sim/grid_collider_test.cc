@@ -201,16 +201,18 @@ TEST(GridCells, TheWindowIsCoveredExactlyByItsRectangles) {
     }
     const GridMap grid(w, h, 0.1, Vec2{-1.0, -1.0}, cells);
     const GridCollider collider(grid, 2.0, nullptr);
-    // A window reaching 3 cells past the image on the west and south.
+    // A window reaching 3 cells past the image on the west and south, from row h / 3 (its
+    // north edge inside the image) and column w / 2 (its east edge inside).
+    const int top = h / 3;
     const double x0 = -1.25, y0 = -1.25, x1 = -1.0 + 0.1 * (w / 2) - 0.01,
-                 y1 = -1.0 + 0.1 * h - 0.01;
+                 y1 = -1.0 + 0.1 * (h - top) - 0.01;
     std::map<std::pair<int, int>, int> cover;
     for (const CellRect& r : collider.cellsUnder(x0, y0, x1, y1)) {
       for (int row = r.row; row < r.row + r.rows; ++row) {
         for (int col = r.col; col < r.col + r.cols; ++col) ++cover[{col, row}];
       }
     }
-    for (int row = 0; row < h + 3; ++row) {
+    for (int row = top; row < h + 3; ++row) {
       for (int col = -3; col < w / 2; ++col) {
         const bool wall = grid.at(Pixel{col, row}) == Cell::kOccupied;
         const auto it = cover.find({col, row});
@@ -220,7 +222,7 @@ TEST(GridCells, TheWindowIsCoveredExactlyByItsRectangles) {
     }
     EXPECT_EQ(cover.size(), [&] {
       std::size_t walls = 0;
-      for (int row = 0; row < h + 3; ++row) {
+      for (int row = top; row < h + 3; ++row) {
         for (int col = -3; col < w / 2; ++col) walls += grid.at(Pixel{col, row}) == Cell::kOccupied;
       }
       return walls;
