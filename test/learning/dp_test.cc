@@ -51,6 +51,20 @@ TEST(RoomMdp, MovesGoByNeighbourThenByLength) {
   EXPECT_EQ(mdp.neighbour(0, 2), 2);
 }
 
+// Rooms are indexed by ascending label; a label the graph does not have, below, between or
+// above its labels, has no index.
+TEST(RoomMdp, ALabelIndexesItsRoomAndAnUnknownOneNone) {
+  ml::RoomGraphSpec spec = ml::testing::triangle();
+  spec.labels = {3, 5, 7};
+  spec.edges = {{3, 5, 1.0}, {5, 7, 1.0}, {7, 3, 1.0}};
+  spec.start = 3;
+  const ml::RoomMdp mdp(spec);
+  EXPECT_EQ(mdp.index(3), 0);
+  EXPECT_EQ(mdp.index(5), 1);
+  EXPECT_EQ(mdp.index(7), 2);
+  for (int unknown : {0, 4, 6, 8}) EXPECT_EQ(mdp.index(unknown), -1) << unknown;
+}
+
 // A walk takes the shortest of parallel doors: from the triangle's start, rooms 1 and 2
 // (labels 2 and 3) each have two doors to it, the shorter listed first. Walking to either
 // costs the shorter door's length.
