@@ -361,6 +361,27 @@ TEST(LidarMarbles, AWallFaceRunningIntoAnArcIsNoMarble) {
       }
 }
 
+// A narrow board just beyond a marble's silhouette, level with it or behind it: one to
+// three returns in the marble's segment beyond the arc (the beams are 1.3° apart: 5-10 cm
+// at 2-4.4 m), mostly too few for a face of their own. With the arc's end points they do
+// not lie on one line (the arc bends at its silhouette), so they are no short face, and the
+// marble is found.
+TEST(LidarMarbles, AFewReturnsOfANarrowBoardBesideTheArcAreNoFace) {
+  for (double d : {2.0, 3.0, 4.0}) {
+    for (double length : {0.05, 0.1, 0.15}) {
+      for (double behind : {0.0, 0.2, 0.4}) {
+        const Vec2 centre(d, 0.0);
+        // Past the silhouette's bearing by 1 cm, on a line across the view.
+        const double y0 = (d + behind) * std::tan(std::asin(kSection / d)) + 0.01;
+        SyntheticWorld world{{{{d + behind, y0}, {d + behind, y0 + length}}}, {{centre, kSection}}};
+        const auto found = detect(world, Pose2D{});
+        ASSERT_EQ(found.size(), 1u) << d << " " << length << " " << behind;
+        EXPECT_LT((found[0].world - centre).norm(), 0.03) << d << " " << length << " " << behind;
+      }
+    }
+  }
+}
+
 TEST(LidarMarbles, TwoMarblesSideBySide) {
   const Vec2 a(3.0, kSection), b(3.0, -kSection);
   SyntheticWorld world{{}, {{a, kSection}, {b, kSection}}};
