@@ -299,5 +299,41 @@ TEST(Pipeline, AMarblesBeamsAreLeftOutOfTheMap) {
   EXPECT_GT(wall, 10);
 }
 
+// What a frame could see is the narrower half of its width either side of the principal
+// point, the edge pixel's outer half included (the image spans -0.5 .. width - 0.5 px). A
+// lidar track is placed, as seen from the camera 3 m away, with its edge half a pixel
+// inside that half or half a pixel outside it: inside, two black frames refute it; outside,
+// it stays a candidate. With the principal point left and right of centre (the narrower
+// half the left, then the right one).
+TEST(Pipeline, AFrameSeesTheNarrowerHalfOfItsWidth) {
+  const Vec2 marble(3.0, 0.0);
+  const double section = std::sqrt(0.25 - 0.01);
+  for (const double cx : {100.0, 220.0}) {
+    for (const double past_edge : {-0.5, 0.5}) {  // px beyond the narrower half's edge
+      Pipeline pipeline;
+      const Scan scan = testing::makeScan({{}, {{marble, section}}}, Pose2D{});
+      pipeline.processScan(0, scan, Pose2D{});
+      pipeline.processScan(1, scan, Pose2D{});
+      ASSERT_EQ(pipeline.fusion().tracks().size(), 1u);
+      const MarbleTrack track = pipeline.fusion().tracks()[0];
+      Frame f;
+      f.frame.cx = cx;
+      const double narrow = std::min(cx + 0.5, f.frame.width - 0.5 - cx);  // px
+      const double d = 3.0;
+      const double bearing =
+          std::atan2(narrow + past_edge, f.frame.fx) - std::asin(track.radius / d);
+      // The robot, heading east, where its camera sees the track so.
+      const Pose2D robot{track.position.x() - f.frame.mount_x - d * std::cos(bearing),
+                         track.position.y() - d * std::sin(bearing), 0.0};
+      pipeline.processFrame(2, f.frame, robot);
+      pipeline.processFrame(3, f.frame, robot);
+      const MarbleTrack after = pipeline.fusion().tracks().at(0);
+      SCOPED_TRACE(::testing::Message() << "cx " << cx << ", narrower half " << narrow
+                                        << " px, the edge " << past_edge << " px past it");
+      EXPECT_EQ(after.camera_misses, past_edge < 0 ? 2 : 0);
+      EXPECT_EQ(after.refuted, past_edge < 0);
+    }
+  }
+}
 }  // namespace
 }  // namespace marblebot::perception
