@@ -67,7 +67,7 @@ std::optional<Circle> solveKasaNormalEquations(const Eigen::Matrix3d& a, const E
   if (solution) solution->setZero();
   // Collinear points make `a` singular; a least-squares solver would still return a
   // finite answer (a huge, meaningless circle), so a vanishing pivot is a degenerate fit.
-  Eigen::Vector3d sol;
+  Eigen::Vector3d sol = Eigen::Vector3d::Zero();  // never read undefined, whatever the solver does
   if (!solveSymmetric3(a, b, &sol)) return std::nullopt;
   if (solution) *solution = sol;
   const Vec2 centre(-0.5 * sol(0), -0.5 * sol(1));
@@ -109,7 +109,7 @@ Circle refineCircle(std::span<const Vec2> points, Circle start, double fixed_rad
     }
     Eigen::Vector3d step = Eigen::Vector3d::Zero();
     if (fixed) {
-      Eigen::Vector2d s2;
+      Eigen::Vector2d s2 = Eigen::Vector2d::Zero();
       if (!solveSymmetric2(jtj.topLeftCorner<2, 2>(), jte.head<2>(), &s2)) break;
       step.head<2>() = s2;
     } else if (!solveSymmetric3(jtj, jte, &step)) {
