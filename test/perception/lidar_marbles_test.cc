@@ -42,6 +42,16 @@ TEST(LidarMarbles, FreeStandingMarblesAtSeveralRanges) {
     const Pose2D pose{0.0, 0.0, 0.0};
     const auto found = detect(world, pose);
     ASSERT_EQ(found.size(), 1u) << d;
+    // Its beams are every beam that returned from it (what the map then leaves out).
+    const Scan scan = makeScan(world, pose);
+    int first = -1, last = -1;
+    for (int b = 0; b < static_cast<int>(scan.ranges.size()); ++b) {
+      if (!std::isfinite(scan.ranges[static_cast<std::size_t>(b)])) continue;
+      if (first < 0) first = b;
+      last = b;
+    }
+    EXPECT_EQ(found[0].first_beam, first) << d;
+    EXPECT_EQ(found[0].last_beam, last) << d;
     EXPECT_LT((found[0].world - centre).norm(), 0.02) << d;
     EXPECT_NEAR(found[0].sphere_radius, 0.5, 0.05) << d;
     EXPECT_NEAR(found[0].range, centre.norm(), 0.02);
