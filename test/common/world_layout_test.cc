@@ -237,6 +237,24 @@ TEST_F(WorldLayoutFile, DoorwayBetweenRoomsThatShareNoWall) {
   testing::expectInputError(layoutError(file), file, "doorways[0].rooms", "share no wall");
 }
 
+// Rooms that touch only at a corner, lie one above the other with a gap, or have their
+// walls on one line with no column in common share no wall either, whichever way round they
+// are listed.
+TEST_F(WorldLayoutFile, RoomsTouchingAtACornerOrApartShareNoWall) {
+  // North-east corner to corner; north across a gap; on the same line, columns apart.
+  for (const char* second : {"[2, 1.4, 4, 3]", "[0, 2, 2, 3]", "[2.6, 1.4, 4, 3]"}) {
+    for (const bool swapped : {false, true}) {
+      const std::string a = "  - { label: 1, rect: [0, 0, 2, 1.4] }\n";
+      const std::string b = std::string("  - { label: 2, rect: ") + second + " }\n";
+      const auto file =
+          writeText("w.layout.yaml", kHeader + "rooms:\n" + (swapped ? b + a : a + b) +
+                                         "doorways:\n  - { rooms: [1, 2], at: 1, width: 0.5 }\n");
+      SCOPED_TRACE(std::string(second) + (swapped ? ", listed second" : ""));
+      testing::expectInputError(layoutError(file), file, "doorways[0].rooms", "share no wall");
+    }
+  }
+}
+
 TEST_F(WorldLayoutFile, DoorwayThatDoesNotFitOnTheWall) {
   const auto file = writeText(
       "w.layout.yaml", kHeader + kRooms + "doorways:\n  - { rooms: [1, 2], at: 2.5, width: 1 }\n");
