@@ -106,8 +106,22 @@ void growSeeds(cv::Mat& labels, const cv::Mat& free_mask) {
 // Furniture is box-like: its bounding box at most this much longer than wide.
 constexpr double kMaxFurnitureAspect = 2.5;
 
-// The cells the distance transform counts as floor: free cells, and furniture (small
-// non-free islands away from the image border).
+// Clearance in metres over a floor mask, as common/clearance.h measures it (distance from
+// a cell's centre to the nearest non-floor cell's edge; outside the image is wall).
+cv::Mat floorClearance(const cv::Mat& floor, double resolution) {
+  cv::Mat padded;
+  cv::copyMakeBorder(floor, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat distance;
+  cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::Mat clearance = distance(cv::Rect(1, 1, floor.cols, floor.rows)).clone();
+  const float res = static_cast<float>(resolution);
+  clearance.forEach<float>([&](float& d, const int*) { d = d > 0.f ? (d - 0.5f) * res : 0.f; });
+  return clearance;
+}
+
+}  // namespace
+
+// planning/segmentation.h says what counts as furniture.
 cv::Mat floorMask(const cv::Mat& free_mask, double cell_area, double max_furniture_area) {
   cv::Mat blocked = free_mask == 0, parts, stats, centroids;
   const int n = cv::connectedComponentsWithStats(blocked, parts, stats, centroids, 8, CV_32S);
@@ -128,21 +142,6 @@ cv::Mat floorMask(const cv::Mat& free_mask, double cell_area, double max_furnitu
   });
   return floor;
 }
-
-// Clearance in metres over a floor mask, as common/clearance.h measures it (distance from
-// a cell's centre to the nearest non-floor cell's edge; outside the image is wall).
-cv::Mat floorClearance(const cv::Mat& floor, double resolution) {
-  cv::Mat padded;
-  cv::copyMakeBorder(floor, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat distance;
-  cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  cv::Mat clearance = distance(cv::Rect(1, 1, floor.cols, floor.rows)).clone();
-  const float res = static_cast<float>(resolution);
-  clearance.forEach<float>([&](float& d, const int*) { d = d > 0.f ? (d - 0.5f) * res : 0.f; });
-  return clearance;
-}
-
-}  // namespace
 
 // planning/segmentation.h says what it promises; ties go to the lower label because
 // `shared` is ordered by label and only a longer boundary replaces the best.

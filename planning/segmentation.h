@@ -52,10 +52,18 @@ struct Segmentation {
 // no seed reaches (pockets cut off from every seed) keep label 0.
 Segmentation segmentRooms(const GridMap& grid, const SegmentationParams& params = {});
 
+// segmentRooms' first step, on its own for tests: the cells the distance transform counts
+// as floor. Those of `free_mask` (CV_8U, non-zero free), and furniture: each 8-connected
+// island of non-free cells that touches no image edge, fills at least half its bounding box,
+// is at most 2.5 times longer than wide and covers at most max_furniture_area (cells of
+// cell_area m²). Returns CV_8U, 1 on furniture, free_mask's values elsewhere.
+cv::Mat floorMask(const cv::Mat& free_mask, double cell_area, double max_furniture_area);
+
 // segmentRooms' last step, on its own for tests: merges each room of `labels` (CV_32S,
 // 1..count, 0 no room) smaller than min_cells into the neighbour it shares the longest
 // 4-neighbour boundary with (the lower label among equals), smallest rooms first; a small
-// room with no neighbouring room stays. Then renumbers 1..n by first cell in image order. Returns n.
+// room with no neighbouring room stays. Then renumbers 1..n by first cell in image order. Returns
+// n.
 int mergeSmallRooms(cv::Mat& labels, int count, int min_cells);
 
 // Bormann's per-room scores of a segmentation against ground-truth labels (both CV_32S

@@ -1,6 +1,6 @@
 # Unit tests of the planning library, one binary per area; append yours.
 marblebot_test(planning_rooms_test
-  SOURCES room_graph_test.cc room_paths_test.cc room_export_test.cc segmentation_test.cc
+  SOURCES room_graph_test.cc room_paths_test.cc room_export_test.cc segmentation_test.cc floor_mask_test.cc
           segmentation_properties_test.cc room_doorways_properties_test.cc rooms_tool_test.cc
   DEPS marblebot_planning)
 add_dependencies(planning_rooms_test marblebot-rooms)
