@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "planning/oracle.h"
 #include "test/planning/small_maps.h"
 
@@ -105,6 +108,39 @@ TEST_P(PlannerKinds, AGapTooNarrowForTheRobotIsNotAShortcut) {
   ASSERT_TRUE(p.ok()) << p.reason;
   EXPECT_GE(p.min_clearance, 0.45);
   EXPECT_GT(p.length, 8.0);  // up to the north gap and back down, not 6 m straight
+}
+
+// A coarse map (1 m cells) free up to its edges, with no border: outside the image is
+// wall, so the edge cells' centres keep 0.5 m, enough for a 0.3 m robot. The only way
+// from the south row to the north row is the first column (then, mirrored, the last),
+// which the path must take.
+TEST_P(PlannerKinds, OnACoarseMapThePathRunsAlongTheMapsEdgeColumn) {
+  PlannerConfig c = config(GetParam());
+  c.robot_radius = c.preferred_radius = 0.3;
+  c.comfort_clearance = 0.3;
+  for (const bool mirrored : {false, true}) {
+    std::vector<std::string> rows = {"......", ".#####", ".#####", ".#####", "......"};
+    if (mirrored) {
+      for (auto& row : rows) std::reverse(row.begin(), row.end());
+    }
+    const GridMap map = textMap(rows, 1.0);
+    const auto planner = makePathPlanner(map, c);
+    const double x = mirrored ? 1.5 : 4.5;
+    const Path path = planner->plan({x, 0.5}, {x, 4.5});
+    ASSERT_TRUE(path.ok()) << path.reason << (mirrored ? " (mirrored)" : "");
+    // Along the row, up the column, back: 12 m, less what its corners cut (each diagonal
+    // through a corner cell saves 2 − √2 m).
+    EXPECT_GT(path.length, 12.0 - 2.0 * (2.0 - std::sqrt(2.0)) - 0.05);
+    EXPECT_LT(path.length, 12.5);
+    const auto [west, east] =
+        std::minmax_element(path.points.begin(), path.points.end(),
+                            [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+    if (mirrored) {
+      EXPECT_GT(east->x(), 5.0);
+    } else {
+      EXPECT_LT(west->x(), 1.0);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Planning, PlannerKinds,
