@@ -53,10 +53,8 @@ std::optional<Pose2D> SensorPairing::poseFor(std::int64_t tick, bool* final) con
   return std::prev(later)->second;
 }
 
-bool SensorPairing::restartIfBehind(std::int64_t tick, std::int64_t newest) {
-  if (tick >= newest) return false;
-  restart(tick);
-  return true;
+void SensorPairing::restartIfBehind(std::int64_t tick, std::int64_t newest) {
+  if (tick < newest) restart(tick);
 }
 
 void SensorPairing::restart(std::int64_t tick) {

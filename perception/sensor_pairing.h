@@ -73,8 +73,8 @@ class SensorPairing {
   // The pose for `tick`: its own, else the latest earlier one once a newer one arrived.
   // nullopt with `final` false: wait; with `final` true: there will be none.
   std::optional<Pose2D> poseFor(std::int64_t tick, bool* final) const;
-  // True (after restarting) when `tick` is below the newest tick of the stream.
-  bool restartIfBehind(std::int64_t tick, std::int64_t newest);
+  // Restarts when `tick` is below the newest tick of the stream.
+  void restartIfBehind(std::int64_t tick, std::int64_t newest);
   void restart(std::int64_t tick);
   bool add(std::deque<std::int64_t>* queue, std::int64_t* newest, std::int64_t tick);
   void resolve();
