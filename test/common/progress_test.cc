@@ -72,6 +72,13 @@ TEST(Progress, LineAtLeastEveryIntervalBetweenTenths) {
   h.now += 2;
   p.step();  // 31 s since the start: 15.5 s a trial x 998 left
   EXPECT_EQ(h.out.str(), "eval: 2/1000 trials, 0 %, 0:31 elapsed, 4:17:49 left\n");
+  h.out.str("");
+  h.now += 29;
+  p.step();  // 29 s after that line: none
+  EXPECT_EQ(h.out.str(), "");
+  h.now += 1;
+  p.step();  // 30 s after it: the next, 15.25 s a trial x 996 left
+  EXPECT_EQ(h.out.str(), "eval: 4/1000 trials, 0 %, 1:01 elapsed, 4:13:09 left\n");
 }
 
 TEST(Progress, EveryStepWithNotesAndAnUnfinishedEnd) {
