@@ -29,6 +29,13 @@ TEST(TickLedger, AGapInTheTicksIsCountedAsLost) {
   EXPECT_EQ(ledger.skipped(), 4);
 }
 
+// Tick 0 is a tick like any other: the stride learnt from 0 to 1 makes 3 a gap of one.
+TEST(TickLedger, TheStrideFromTickZeroCounts) {
+  TickLedger ledger;
+  for (int k : {0, 1, 3}) ledger.received("SCAN", k);
+  EXPECT_EQ(ledger.skipped(), 1);  // 2
+}
+
 TEST(TickLedger, GapsAreNotCountedWhereTheNodeCountsThemItself) {
   TickLedger ledger;
   for (int k : {0, 1, 5}) ledger.received("DRIVE", k, false);
