@@ -202,6 +202,32 @@ TEST(Viewpoints, TheNextIsTheMostUnseenCellsPerMetreFromTheRobot) {
   EXPECT_EQ(nextViewpointIndex(views, {false, false}, seen, robot, 1), 0);
 }
 
+// Greedy cover by hand: a room of 40 cells (indices 0..39); A sees 0..19, B 20..29, C 15..35
+// (21 cells, 16 of them beyond A). Each step takes the most unseen cells: C's 21 first,
+// then A's 15, then B has nothing left, and 36 of 40 are seen. It stops as soon as the
+// target is reached, exactly on it too, and when no candidate adds a cell; of candidates
+// adding as many, the first.
+TEST(Viewpoints, GreedyCoverTakesTheMostUnseenCellsUntilTheTarget) {
+  const GridMap grid = open(false);
+  RoomViews views;
+  views.cells = indices(0, 40);
+  views.candidates = {
+      {Vec2(1, 1), indices(0, 20)}, {Vec2(2, 2), indices(20, 10)}, {Vec2(3, 3), indices(15, 21)}};
+  const SeenGrid none(grid);
+  EXPECT_EQ(greedyCover(views, none, 0.525), (std::vector<int>{2})) << "21 of 40: exactly on it";
+  EXPECT_EQ(greedyCover(views, none, 0.55), (std::vector<int>{2, 0}));
+  EXPECT_EQ(greedyCover(views, none, 0.9), (std::vector<int>{2, 0})) << "36 of 40";
+  EXPECT_EQ(greedyCover(views, none, 1.0), (std::vector<int>{2, 0})) << "nothing adds more";
+  // What was seen before counts: with 0..29 seen, C adds 6 and reaches 36 alone.
+  SeenGrid seen(grid);
+  for (int i = 0; i < 30; ++i) seen.markSeen(i);
+  EXPECT_EQ(greedyCover(views, seen, 0.75), (std::vector<int>{})) << "30 of 40 already";
+  EXPECT_EQ(greedyCover(views, seen, 0.8), (std::vector<int>{2}));
+  // A and a C of 20 cells tie at the first step: A, listed first.
+  views.candidates[2].sees = indices(15, 20);
+  EXPECT_EQ(greedyCover(views, none, 0.5), (std::vector<int>{0}));
+}
+
 TEST(Viewpoints, GreedyCoverSeesEveryRoomOfTheProjectWorlds) {
   for (const char* name : {"smallworld", "fiveroom", "bigworld"}) {
     const World world = loadWorld(std::string(MARBLEBOT_SOURCE_DIR) + "/worlds/" + name + ".yaml");
