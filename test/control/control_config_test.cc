@@ -54,6 +54,33 @@ TEST(ControlConfig, BadFieldNamesFileAndField) {
   fs::remove(path);
 }
 
+// Every number of the file must be positive: 0 is refused naming its key, and a value just
+// above 0 is taken.
+TEST(ControlConfig, EveryNumberMustBePositive) {
+  for (const std::string key :
+       {"limits.max_linear", "limits.max_angular", "goal.max_age", "goal.default_tolerance",
+        "goal.marble_radius", "goal.marble_margin", "scan.timeout", "scan.max_range",
+        "scan.front_half_width", "scan.side_min_angle", "pose.max_age"}) {
+    const std::string section = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
+    for (const std::string value : {"0", "1e-9"}) {
+      const std::string path =
+          writeTemp("ctl_positive.yaml", section + ": {" + name + ": " + value + "}\n");
+      if (value == "0") {
+        try {
+          loadControlConfig(path);
+          ADD_FAILURE() << "accepted " << key << " = 0";
+        } catch (const InputError& e) {
+          EXPECT_EQ(e.field(), key);
+          EXPECT_NE(std::string(e.what()).find("must be a positive number"), std::string::npos);
+        }
+      } else {
+        EXPECT_NO_THROW(loadControlConfig(path)) << key << " = " << value;
+      }
+      fs::remove(path);
+    }
+  }
+}
+
 // The side sector must have a width: equal angles, or the bounds swapped, are refused
 // naming the upper bound; a sector a hair wide is taken.
 TEST(ControlConfig, TheSideSectorMustBeWide) {
