@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <tuple>
 
 #include "test/control/engine_file.h"
 #include "test/support/synthetic_scan.h"
@@ -107,6 +108,36 @@ TEST(ScanFeatures, ScanProblemsAreNamed) {
   scan = makeScan({});
   scan.ranges.clear();
   EXPECT_NE(scanProblem(scan), nullptr);
+}
+
+// A goal's kind is one of the four, its position finite and its tolerance finite and not
+// negative (0 is a point goal); each defect named.
+TEST(ScanFeatures, GoalProblemsAreNamed) {
+  for (int kind = 0; kind <= 3; ++kind)
+    EXPECT_EQ(goalProblem(kind, 1.0, 2.0, 0.3), nullptr) << kind;
+  EXPECT_STREQ(goalProblem(-1, 1.0, 2.0, 0.3), "unknown kind");
+  EXPECT_STREQ(goalProblem(4, 1.0, 2.0, 0.3), "unknown kind");
+  EXPECT_EQ(goalProblem(1, 1.0, 2.0, 0.0), nullptr);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& [x, y, tolerance] : {std::tuple{nan, 2.0, 0.3}, std::tuple{1.0, inf, 0.3},
+                                        std::tuple{1.0, 2.0, nan}, std::tuple{1.0, 2.0, -0.01}}) {
+    EXPECT_STREQ(goalProblem(1, x, y, tolerance), "position or tolerance is not valid")
+        << x << " " << y << " " << tolerance;
+  }
+}
+
+// A pose is usable when all five of its numbers are finite.
+TEST(ScanFeatures, APoseWithAnyNumberNotFiniteIsAProblem) {
+  EXPECT_EQ(poseProblem(1.0, 2.0, 0.5, 0.1, -0.2), nullptr);
+  for (int field = 0; field < 5; ++field) {
+    for (const double bad :
+         {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()}) {
+      double v[5] = {1.0, 2.0, 0.5, 0.1, -0.2};
+      v[field] = bad;
+      EXPECT_STREQ(poseProblem(v[0], v[1], v[2], v[3], v[4]), "pose is not finite") << field;
+    }
+  }
 }
 
 }  // namespace
