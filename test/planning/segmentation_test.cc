@@ -96,6 +96,23 @@ TEST(Segmentation, TwoRoomsAndADoorway) {
   // The doorway (2 m) has 0.95 m clearance: the winning threshold is at least that (seeds
   // are the cells beyond it).
   EXPECT_GE(seg.threshold, 0.95 - 1e-6);
+  // Of the sweep's thresholds, the lowest that counts as many seeds as any: each threshold
+  // segmented alone gives its count.
+  SegmentationParams params;
+  int most = 0, at_most = 0;
+  double lowest = -1.0;
+  for (double th = params.min_threshold; th <= params.max_threshold + 1e-9; th += 0.25) {
+    SegmentationParams one = params;
+    one.min_threshold = one.max_threshold = th;
+    const int seeds = segmentRooms(testing::gridFromImage(t.map), one).seeds;
+    if (seeds > most) most = seeds, lowest = th, at_most = 0;
+    at_most += seeds == most;
+  }
+  ASSERT_GE(at_most, 2) << "a tie among thresholds";
+  params.threshold_step = 0.25;
+  const Segmentation swept = segmentRooms(testing::gridFromImage(t.map), params);
+  EXPECT_EQ(swept.seeds, most);
+  EXPECT_NEAR(swept.threshold, lowest, 1e-9);
 }
 
 TEST(Segmentation, APillarDoesNotSplitItsRoom) {
