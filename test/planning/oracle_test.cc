@@ -159,6 +159,20 @@ TEST(Oracle, WithNoRadiusTheMapsEdgeCellsAreFreeAndReached) {
   EXPECT_NEAR(along({4.5, 3.5}, {4.5, 0.5}), 3.0, 1e-9);  // the last column
   EXPECT_NEAR(along({0.5, 3.5}, {4.5, 3.5}), 4.0, 1e-9);  // the top row
   EXPECT_NEAR(along({4.5, 0.5}, {0.5, 0.5}), 4.0, 1e-9);  // the bottom row
+  // Straight lines along each edge, and across the corners, see through.
+  for (const auto& [a, b] : {std::pair<Vec2, Vec2>{{0.5, 0.5}, {0.5, 3.5}},
+                             {{4.5, 3.5}, {4.5, 0.5}},
+                             {{0.5, 3.5}, {4.5, 3.5}},
+                             {{4.5, 0.5}, {0.5, 0.5}},
+                             {{0.2, 0.2}, {4.8, 3.8}},
+                             {{0.2, 3.8}, {4.8, 0.2}}}) {
+    EXPECT_TRUE(oracle.lineOfSight(a, b)) << a.transpose() << " to " << b.transpose();
+    EXPECT_TRUE(oracle.lineOfSight(b, a)) << b.transpose() << " to " << a.transpose();
+  }
+  // Out of the map on any side is into wall.
+  for (const Vec2& outside : {Vec2(2.5, -0.5), Vec2(2.5, 4.5), Vec2(-0.5, 1.5), Vec2(5.5, 1.5)}) {
+    EXPECT_FALSE(oracle.lineOfSight({2.5, 1.5}, outside)) << outside.transpose();
+  }
   // Just outside each side: snapped to the edge cell 0.8 m away (the snap radius is 0.6 m
   // in cells: one cell), then along the map.
   EXPECT_NEAR(along({2.5, -0.3}, {2.5, 3.5}), 3.0, 1e-9);  // below
