@@ -205,6 +205,22 @@ TEST(HeldKarp, MatchesBruteForceOnEightPoints) {
   }
 }
 
+// Where only one order visits every node (the others cross a missing edge), that order is
+// the tour, however the nodes are numbered: here 0 → 3 → 1 → 2, of length 6.
+TEST(HeldKarp, WhereOnlyOneOrderIsFiniteItIsTheTour) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> dist(4, std::vector<double>(4, inf));
+  for (int i = 0; i < 4; ++i) dist[i][i] = 0.0;
+  const auto edge = [&](int a, int b, double d) { dist[a][b] = dist[b][a] = d; };
+  edge(0, 3, 1.0);
+  edge(3, 1, 2.0);
+  edge(1, 2, 3.0);
+  const Tour tour = heldKarp(dist);
+  EXPECT_EQ(tour.order, (std::vector<int>{3, 1, 2}));
+  EXPECT_DOUBLE_EQ(tour.length, 6.0);
+  EXPECT_DOUBLE_EQ(bruteForceTour(dist).length, 6.0);
+}
+
 TEST(HeldKarp, EdgeCases) {
   EXPECT_TRUE(heldKarp({{0.0}}).order.empty());
   const double inf = std::numeric_limits<double>::infinity();
