@@ -48,14 +48,4 @@ Rollout rolloutDense(const RoomMdp& mdp, const DenseChooser& choose) {
   return out;
 }
 
-std::vector<int> firstVisits(const RoomMdp& mdp, const std::vector<int>& moves) {
-  std::vector<int> order{mdp.label(mdp.start())};
-  for (int label : moves) {
-    bool seen = false;
-    for (int o : order) seen = seen || o == label;
-    if (!seen) order.push_back(label);
-  }
-  return order;
-}
-
 }  // namespace marblebot::learning

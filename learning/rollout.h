@@ -16,7 +16,4 @@ using DenseChooser = std::function<int(int, std::uint32_t)>;
 
 Rollout rolloutDense(const RoomMdp& mdp, const DenseChooser& choose);
 
-// The rooms in order of first visit for a move sequence (labels), the start first.
-std::vector<int> firstVisits(const RoomMdp& mdp, const std::vector<int>& moves);
-
 }  // namespace marblebot::learning
