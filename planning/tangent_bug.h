@@ -71,8 +71,6 @@ class TangentBug {
     bool hit;        // a finite return
   };
   std::vector<Beam> beams(const LaserScan& scan, const Pose2D& pose);
-  std::vector<Beam> withMemory(const std::vector<Beam>& now, const Vec2& sensor, std::int64_t utime,
-                               double range_max);
   bool corridorFree(const std::vector<Beam>& beams, const Vec2& from, const Vec2& to) const;
   BugStep motionToGoal(const std::vector<Beam>& beams, const Vec2& sensor, const Vec2& robot);
   BugStep followBoundary(const std::vector<Beam>& beams, const Vec2& sensor, const Vec2& robot);
