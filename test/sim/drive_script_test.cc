@@ -65,6 +65,11 @@ TEST(DriveScriptTest, BadScriptsAreInputErrors) {
                           "forward 2 s 3", "wait -1 s", "forward nan s"}) {
     EXPECT_THROW(parseDriveScript(bad, {}), InputError) << bad;
   }
+  // Speeds must be positive: 0 for either is refused, a small one is taken.
+  for (const ScriptSpeeds speeds : {ScriptSpeeds{0.0, 1.0}, ScriptSpeeds{1.0, 0.0}}) {
+    EXPECT_THROW(parseDriveScript("forward 1 m", speeds), InputError);
+  }
+  EXPECT_EQ(parseDriveScript("forward 1 m", ScriptSpeeds{1e-3, 1e-3}).size(), 1u);
 }
 
 }  // namespace
