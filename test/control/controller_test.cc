@@ -169,6 +169,24 @@ TEST(FuzzyController, ArrivedWaypointStops) {
   EXPECT_EQ(s.drive.angular, 0.0);
 }
 
+// A goal's own tolerance decides arrival; a goal that gives none (0) gets the configured
+// default, and a distance equal to the tolerance is arrival.
+TEST(FuzzyController, AGoalOfNoToleranceTakesTheDefault) {
+  ControllerConfig config = shippedConfig();
+  config.default_tolerance = 0.25;
+  FuzzyController c(config);
+  Goal g = waypoint(0.2, 0.0);
+  g.tolerance = 0.0;
+  EXPECT_TRUE(stepAt(c, SyntheticWorld{}, g).arrived) << "0.2 m, within the default 0.25 m";
+  g.tolerance = 0.1;
+  EXPECT_FALSE(stepAt(c, SyntheticWorld{}, g).arrived) << "0.2 m, beyond its own 0.1 m";
+  g.tolerance = 0.2;
+  EXPECT_TRUE(stepAt(c, SyntheticWorld{}, g).arrived) << "on its tolerance";
+  g = waypoint(0.3, 0.0);
+  g.tolerance = 0.0;
+  EXPECT_FALSE(stepAt(c, SyntheticWorld{}, g).arrived) << "0.3 m, beyond the default";
+}
+
 // The limits come from the config file and bind the engine: where the shipped engine
 // asks for more than the configured limit (full speed 1.2 m/s on a free path, a fast
 // turn in place for a goal behind), the command is exactly the limit, with the sign the
