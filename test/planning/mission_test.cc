@@ -287,6 +287,20 @@ TEST_F(SmallWorld, WaitsForTheRoomPlanThenFollowsIt) {
   EXPECT_EQ(s.status.current_room, 2);
 }
 
+// With no ROOM_PLAN the mission waits plan_wait of sim time, to the tick, then searches in
+// its own order.
+TEST_F(SmallWorld, WithoutARoomPlanItWaitsPlanWaitThenSearches) {
+  MissionConfig config;
+  config.plan_wait = 5.0;
+  Mission mission(rooms, *planner, config);
+  for (std::int64_t k = 0; k < 50; ++k) {
+    ASSERT_EQ(mission.step(k * kTick, world.robot_start).status.state, "waiting") << k;
+  }
+  const MissionStep s = mission.step(50 * kTick, world.robot_start);  // 5.0 s
+  EXPECT_NE(s.status.state, "waiting");
+  EXPECT_GT(s.status.current_room, 0);
+}
+
 TEST_F(SmallWorld, DivertsToASeenMarbleCollectsItAndResumes) {
   Mission mission(rooms, *planner, MissionConfig{});
   const Vec2 marble(-2.0, -3.0);  // in the west room, clear of the walls
