@@ -85,6 +85,8 @@ TEST_F(SimConfigTest, ValuesOnTheirStatedBoundsLoad) {
       {"camera: { width: 1, height: 1 }", "camera: { width: 0 }"},
       {"camera: { width: 4096, height: 4096 }", "camera: { height: 4097 }"},
       {"camera: { hfov: 3.09 }", "camera: { hfov: 3.1 }"},
+      // The chassis (0.17 m high) must clear the floor: its centre above 0.085 m.
+      {"robot: { chassis_z: 0.09 }", "robot: { chassis_z: 0.08 }"},
   };
   for (const auto& [on_bound, past_it] : bounds) {
     EXPECT_EQ(errorOf(on_bound), "no error") << on_bound;
