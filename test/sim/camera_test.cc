@@ -311,6 +311,24 @@ TEST(CameraTest, AMarblePressedIntoAWallsFootShowsOnlyInFrontOfTheFace) {
   EXPECT_GT(hidden_in_part, 10);
 }
 
+// A frame drawn without truth keeps its depths in a buffer of the thread's, reused by the
+// next frame: what a nearer marble left there must not hide a farther one drawn later at
+// the same pixels. Each later frame equals the one drawn with truth (a fresh buffer).
+TEST(CameraTest, AFrameWithoutTruthForgetsTheLastFramesDepths) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const Pose2D robot = cameraAtOrigin(config);
+  for (const Vec2& far : {Vec2(5.0, 0.0), Vec2(6.0, 0.8), Vec2(4.0, -0.6)}) {
+    RgbImage near_image, without, with_truth;
+    renderCamera(Scene{&grid, 2.0, {{1, Vec2(2.0, 0.0), 0.6}}}, robot, config, &near_image);
+    const Scene later{&grid, 2.0, {{2, far, 0.5}}};
+    renderCamera(later, robot, config, &without);
+    CameraTruth truth;
+    renderCamera(later, robot, config, &with_truth, &truth);
+    EXPECT_TRUE(without.rgb == with_truth.rgb) << far.transpose();
+  }
+}
+
 TEST(CameraTest, NearerMarbleOccludesTheFarther) {
   const GridMap grid = openWorld();
   const CameraConfig config;
