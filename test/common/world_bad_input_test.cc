@@ -233,6 +233,8 @@ TEST_F(BadWorld, FieldsOnTheirBoundsLoadAndOnePastThemAreRefused) {
        "occupied_thresh: 1.01\nfree_thresh: 0.2\n", "occupied_thresh"},
       {"negate: 0\nmarbles: {count: 0}\n", "negate: 2\n", "negate"},
       {"marbles: {count: 0}\n", "occupied_thresh: 0.65\nfree_thresh: -0.01\n", "free_thresh"},
+      {"marbles: {count: 0, radius: 0.001}\n", "marbles: {count: 0, radius: 0}\n",
+       "marbles.radius"},
   };
   for (const Bound& b : bounds) {
     const auto on = writeText("on.yaml", base + b.on);
