@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 #include <tuple>
 
 #include "test/control/engine_file.h"
@@ -108,6 +109,24 @@ TEST(ScanFeatures, ScanProblemsAreNamed) {
   scan = makeScan({});
   scan.ranges.clear();
   EXPECT_NE(scanProblem(scan), nullptr);
+  // Each field's defect, named; the rest of the scan good.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto problem = [&](auto&& spoil) {
+    Scan s = makeScan({});
+    spoil(s);
+    const char* why = scanProblem(s);
+    return std::string(why ? why : "none");
+  };
+  EXPECT_EQ(problem([&](Scan& s) { s.angle_min = nan; }), "angle_min is not finite");
+  EXPECT_EQ(problem([&](Scan& s) { s.angle_increment = -0.01; }),
+            "angle_increment must be positive");
+  EXPECT_EQ(problem([&](Scan& s) { s.angle_increment = inf; }), "angle_increment must be positive");
+  EXPECT_EQ(problem([&](Scan& s) { s.mount.y() = nan; }), "mount is not finite");
+  for (const double bad : {0.0, -1.0, inf, nan}) {
+    EXPECT_EQ(problem([&](Scan& s) { s.range_max = bad; }), "range_max must be positive") << bad;
+  }
+  EXPECT_EQ(problem([](Scan& s) { s.range_max = 1e-3; }), "none");
 }
 
 // A goal's kind is one of the four, its position finite and its tolerance finite and not
