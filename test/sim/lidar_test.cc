@@ -241,6 +241,42 @@ TEST(LidarTest, MarbleInFrontReadsItsSectionCircle) {
   EXPECT_LE(marble_beams, 48);
 }
 
+// A sweep of another lidar, wholly to one side of the robot's heading (its first beam at
+// +0.4 or -1.9 rad): its beams over the marble still read its section circle, by the same
+// analytic ray test.
+TEST(LidarTest, ASweepWhollyToOneSideSeesTheMarbleInIt) {
+  const GridMap grid = boxWorld();
+  const double radius = 0.5;
+  const Vec2 marble(0.2, -0.5);
+  const Scene scene{&grid, 2.0, {{3, marble, radius}}};
+  for (const double side : {1.0, -1.0}) {
+    LidarConfig config = exactLidar();
+    config.angle_min = side > 0 ? 0.4 : -1.9;
+    config.angle_max = side > 0 ? 1.9 : -0.4;
+    config.beams = 60;
+    const Pose2D robot{-1.0, -0.5, -side * 1.0};  // the marble 1 rad to that side
+    const Vec2 sensor = Vec2(robot.x, robot.y) +
+                        config.mount_x * Vec2(std::cos(robot.theta), std::sin(robot.theta));
+    const double section = sphereSectionRadius(radius, config.mount_height);
+    std::vector<float> ranges;
+    castScan(scene, robot, config, nullptr, &ranges);
+    int marble_beams = 0;
+    for (int i = 0; i < config.beams; ++i) {
+      const double angle = robot.theta + config.angle_min + i * config.angleIncrement();
+      const Vec2 d(std::cos(angle), std::sin(angle));
+      const Vec2 oc = marble - sensor;
+      const double b = oc.dot(d), c = oc.squaredNorm() - section * section;
+      double expected = analyticBoxRange(sensor, d);
+      if (b > 0 && b * b - c >= 0) {
+        expected = std::min(expected, b - std::sqrt(b * b - c));
+        ++marble_beams;
+      }
+      ASSERT_NEAR(ranges[i], expected, 1e-3) << "side " << side << ", beam " << i;
+    }
+    EXPECT_GE(marble_beams, 10) << "side " << side;
+  }
+}
+
 TEST(LidarTest, BeamAboveTheMarbleSeesTheWallBehind) {
   const GridMap grid = boxWorld();
   const Scene scene{&grid, 2.0, {{0, Vec2(0.2, -0.5), 0.5}}};
