@@ -458,6 +458,36 @@ int pixelsOnTheSphere(const CameraConfig& config, const Eigen::Vector3d& centre,
   return covered;
 }
 
+// A marble cut by the image's left or right side, down to a sliver of a few pixels or
+// none: its pixels are exactly those whose rays meet its sphere (the column bounds of each
+// row band reach the image's edge columns).
+TEST(CameraTest, AMarbleCutByTheImagesSideShowsEveryPixelItsSphereDoes) {
+  const GridMap grid = openWorld();
+  const CameraConfig config;
+  const double r = 0.5;
+  int slivers = 0;
+  for (const double dist : {3.0, 6.0}) {
+    // Bearings from 4 mrad inside the tangent on the image's edge to 4 mrad outside it.
+    for (double extra = -0.004; extra < 0.004; extra += 0.0005) {
+      const double bearing = std::atan(config.cx() / config.fx()) + std::asin(r / dist) + extra;
+      for (const int side : {1, -1}) {
+        const Vec2 at = dist * Vec2(std::cos(bearing), side * std::sin(bearing));
+        const Eigen::Vector3d centre(at.x(), at.y(), r - config.mount_height);
+        RgbImage image;
+        CameraTruth truth;
+        renderCamera(Scene{&grid, 2.0, {{1, at, r}}}, cameraAtOrigin(config), config, &image,
+                     &truth);
+        const int expected = pixelsOnTheSphere(config, centre, r);
+        const int shown =
+            static_cast<int>(std::count(truth.marble_id.begin(), truth.marble_id.end(), 1));
+        EXPECT_EQ(shown, expected) << "at " << dist << " m, " << extra << " rad, side " << side;
+        slivers += expected > 0 && expected < 40;
+      }
+    }
+  }
+  EXPECT_GT(slivers, 10);
+}
+
 // A big marble just beside the lens: the camera lies within its radius of the centre in
 // the vertical plane along the axis (every row may be covered), though the sphere is
 // mostly outside the view. Its pixels are still every pixel whose ray meets it.
