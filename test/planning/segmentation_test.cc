@@ -115,6 +115,33 @@ TEST(Segmentation, TwoRoomsAndADoorway) {
   EXPECT_NEAR(swept.threshold, lowest, 1e-9);
 }
 
+// A seed counts as a room when its area lies in [min_seed_area, max_seed_area], both bounds
+// included. On 0.5 m cells (0.25 m², exact in binary) one room's seed at one threshold has
+// an area known to the bit; on it either bound keeps the seed, a hair past it drops it.
+TEST(Segmentation, ASeedOfExactlyTheBoundingAreasCounts) {
+  cv::Mat map(14, 20, CV_8U, cv::Scalar(0));
+  map(cv::Rect(1, 1, 18, 12)).setTo(255);  // a 9 × 6 m room
+  const GridMap grid = testing::gridFromImage(map, 0.5);
+  SegmentationParams params;
+  params.min_threshold = params.max_threshold = 1.5;
+  params.min_seed_area = 0.0;
+  params.min_room_area = 0.0;
+  const Segmentation wide = segmentRooms(grid, params);
+  ASSERT_EQ(wide.seeds, 1);
+  const double area = 0.25 * cv::countNonZero(wide.seed_labels);
+  ASSERT_GT(area, 1.0);
+  const auto seeds = [&](double min_area, double max_area) {
+    SegmentationParams p = params;
+    p.min_seed_area = min_area;
+    p.max_seed_area = max_area;
+    return segmentRooms(grid, p).seeds;
+  };
+  EXPECT_EQ(seeds(area, 1000.0), 1);
+  EXPECT_EQ(seeds(area + 0.01, 1000.0), 0);
+  EXPECT_EQ(seeds(0.0, area), 1);
+  EXPECT_EQ(seeds(0.0, area - 0.01), 0);
+}
+
 TEST(Segmentation, APillarDoesNotSplitItsRoom) {
   // A 16 x 6 m hall with a 1 m pillar in its middle, and a 6 x 6 m room east of it. The
   // gaps beside the pillar (2.5 m) are wider than the doorway (2 m) but narrower than the
