@@ -31,6 +31,11 @@ TEST(DriveTest, RejectsNanInfiniteAndAbsurd) {
   EXPECT_FALSE(validateDrive({101.0, 0.0}, limits));
   EXPECT_FALSE(validateDrive({0.0, -150.0}, limits));
   EXPECT_TRUE(validateDrive({99.0, 0.0}, limits));  // clamped, not absurd
+  // The reject limits themselves are still commands (clamped), either sign.
+  for (const double sign : {1.0, -1.0}) {
+    EXPECT_TRUE(validateDrive({sign * limits.reject_linear, 0.0}, limits)) << sign;
+    EXPECT_TRUE(validateDrive({0.0, sign * limits.reject_angular}, limits)) << sign;
+  }
 }
 
 TEST(DriveTest, DifferentialDriveKinematics) {
