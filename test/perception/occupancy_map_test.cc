@@ -148,6 +148,60 @@ TEST(OccupancyMap, ABeamFromVeryFarOutsideIsCutToTheMapFirst) {
   }
 }
 
+// The same cut when only one end is far outside: a hit inside the map from a garbage pose
+// 1e9 m west marks its cell occupied and clears the row west of it; a hit 1e9 m east of a
+// robot inside clears the row east of it and marks nothing occupied (its end is outside).
+TEST(OccupancyMap, ABeamWithOneEndVeryFarOutsideIsCutToTheMapToo) {
+  int col = 0, row = 0;
+  {
+    OccupancyMap map(smallGrid());  // x in [-5, 5)
+    const Pose2D robot{-1e9, 0.05, 0.0};
+    Scan scan = makeScan({}, robot);
+    scan.angle_min = 0.0;
+    scan.range_max = 3e9;
+    scan.ranges.assign({1e9f});  // to x = 0.2 m, to the float's 64 m step: inside
+    map.integrate(scan, robot);
+    int occupied = 0, hit_col = -1;
+    ASSERT_TRUE(map.cellOf(Vec2(-4.95, 0.05), &col, &row));
+    for (int c = 0; c < map.width(); ++c) {
+      if (map.known(c, row) && map.logOdds(c, row) > 0.0) ++occupied, hit_col = c;
+    }
+    EXPECT_EQ(occupied, 1);
+    EXPECT_GT(hit_col, map.width() / 2 - 5) << "near x = 0.2 m";
+    EXPECT_TRUE(map.known(col, row) && map.logOdds(col, row) < 0.0) << "crossed on the way in";
+  }
+  {
+    OccupancyMap map(smallGrid());
+    const Pose2D robot{0.05, 0.05, 0.0};
+    Scan scan = makeScan({}, robot);
+    scan.angle_min = 0.0;
+    scan.range_max = 3e9;
+    scan.ranges.assign({1e9f});
+    map.integrate(scan, robot);
+    ASSERT_TRUE(map.cellOf(Vec2(4.95, 0.05), &col, &row));
+    EXPECT_TRUE(map.known(col, row) && map.logOdds(col, row) < 0.0) << "crossed on the way out";
+    for (int r = 0; r < map.height(); ++r) {
+      for (int c = 0; c < map.width(); ++c) {
+        ASSERT_FALSE(map.known(c, r) && map.logOdds(c, r) > 0.0) << c << " " << r;
+      }
+    }
+  }
+}
+
+// A sweep whose range_max is not finite (a garbage scan given to the map directly; the
+// pipeline refuses such a scan) gives its no-return beams no end: they are left out, and the
+// map is untouched.
+TEST(OccupancyMap, ABeamWithNoFiniteEndTouchesNothing) {
+  OccupancyMap map(smallGrid());
+  const Pose2D robot{0.05, 0.05, 0.3};
+  Scan scan = makeScan({}, robot);
+  scan.range_max = std::numeric_limits<double>::infinity();
+  map.integrate(scan, robot);
+  for (int r = 0; r < map.height(); ++r) {
+    for (int c = 0; c < map.width(); ++c) ASSERT_FALSE(map.known(c, r)) << c << " " << r;
+  }
+}
+
 // A beam that starts outside the map and enters it clears the cells it crosses inside.
 TEST(OccupancyMap, BeamsFromOutsideClearTheCellsInside) {
   OccupancyMap map(smallGrid());
