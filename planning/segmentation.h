@@ -62,8 +62,8 @@ cv::Mat floorMask(const cv::Mat& free_mask, double cell_area, double max_furnitu
 // segmentRooms' last step, on its own for tests: merges each room of `labels` (CV_32S,
 // 1..count, 0 no room) smaller than min_cells into the neighbour it shares the longest
 // 4-neighbour boundary with (the lower label among equals), smallest rooms first; a small
-// room with no neighbouring room stays. Then renumbers 1..n by first cell in image order. Returns
-// n.
+// room with no neighbouring room stays. Then renumbers 1..n by first cell in image order.
+// Returns n.
 int mergeSmallRooms(cv::Mat& labels, int count, int min_cells);
 
 // Bormann's per-room scores of a segmentation against ground-truth labels (both CV_32S

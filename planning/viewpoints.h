@@ -51,8 +51,9 @@ int nextViewpointIndex(const RoomViews& views, const std::vector<bool>& used, co
                        const Vec2& robot, int min_gain);
 
 // Greedy set cover (the classic ln n approximation): candidate indices in the order
-// chosen, each adding the most unseen cells (the first among equals), until `target` of the
-// room's cells is seen or no candidate adds any. `seen` is what was seen before (it is not modified).
+// chosen, each adding the most unseen cells (the first among equals), until `target` of
+// the room's cells is seen or no candidate adds any. `seen` is what was seen before (it is
+// not modified).
 std::vector<int> greedyCover(const RoomViews& views, const SeenGrid& seen, double target);
 
 }  // namespace marblebot::planning
