@@ -209,6 +209,29 @@ TEST(LidarTest, ABeamThroughTheCornerOfTwoDiagonalWallCellsStopsThere) {
   }
 }
 
+// Checks each beam of `ranges` (a sweep of the box world with one marble, cast from
+// `robot`) against the analytic nearest of the box's walls and the marble's section circle.
+// Returns how many beams met the circle.
+int expectBoxAndMarbleRanges(const std::vector<float>& ranges, const Pose2D& robot,
+                             const LidarConfig& config, const Vec2& marble, double section) {
+  const Vec2 sensor =
+      Vec2(robot.x, robot.y) + config.mount_x * Vec2(std::cos(robot.theta), std::sin(robot.theta));
+  int marble_beams = 0;
+  for (int i = 0; i < config.beams; ++i) {
+    const double angle = robot.theta + config.angle_min + i * config.angleIncrement();
+    const Vec2 d(std::cos(angle), std::sin(angle));
+    const Vec2 oc = marble - sensor;
+    const double b = oc.dot(d), c = oc.squaredNorm() - section * section;
+    double expected = analyticBoxRange(sensor, d);
+    if (b > 0 && b * b - c >= 0) {
+      expected = std::min(expected, b - std::sqrt(b * b - c));
+      ++marble_beams;
+    }
+    EXPECT_NEAR(ranges[static_cast<std::size_t>(i)], expected, 1e-3) << "beam " << i;
+  }
+  return marble_beams;
+}
+
 TEST(LidarTest, MarbleInFrontReadsItsSectionCircle) {
   const GridMap grid = boxWorld();
   const double radius = 0.5;
@@ -223,19 +246,8 @@ TEST(LidarTest, MarbleInFrontReadsItsSectionCircle) {
 
   std::vector<float> ranges;
   castScan(scene, robot, config, nullptr, &ranges);
-  int marble_beams = 0;
-  for (int i = 0; i < config.beams; ++i) {
-    const double angle = config.angle_min + i * config.angleIncrement();
-    const Vec2 d(std::cos(angle), std::sin(angle));
-    const Vec2 oc = Vec2(0.2, -0.5) - sensor;
-    const double b = oc.dot(d), c = oc.squaredNorm() - section * section;
-    double expected = analyticBoxRange(sensor, d);
-    if (b > 0 && b * b - c >= 0) {
-      expected = std::min(expected, b - std::sqrt(b * b - c));
-      ++marble_beams;
-    }
-    ASSERT_NEAR(ranges[i], expected, 1e-3) << "beam " << i;
-  }
+  const int marble_beams =
+      expectBoxAndMarbleRanges(ranges, robot, config, Vec2(0.2, -0.5), section);
   // The section subtends 2·asin(0.49/1.0) ≈ 58°: about 44 beams of 1.3°.
   EXPECT_GE(marble_beams, 40);
   EXPECT_LE(marble_beams, 48);
@@ -255,25 +267,11 @@ TEST(LidarTest, ASweepWhollyToOneSideSeesTheMarbleInIt) {
     config.angle_max = side > 0 ? 1.9 : -0.4;
     config.beams = 60;
     const Pose2D robot{-1.0, -0.5, -side * 1.0};  // the marble 1 rad to that side
-    const Vec2 sensor = Vec2(robot.x, robot.y) +
-                        config.mount_x * Vec2(std::cos(robot.theta), std::sin(robot.theta));
-    const double section = sphereSectionRadius(radius, config.mount_height);
     std::vector<float> ranges;
     castScan(scene, robot, config, nullptr, &ranges);
-    int marble_beams = 0;
-    for (int i = 0; i < config.beams; ++i) {
-      const double angle = robot.theta + config.angle_min + i * config.angleIncrement();
-      const Vec2 d(std::cos(angle), std::sin(angle));
-      const Vec2 oc = marble - sensor;
-      const double b = oc.dot(d), c = oc.squaredNorm() - section * section;
-      double expected = analyticBoxRange(sensor, d);
-      if (b > 0 && b * b - c >= 0) {
-        expected = std::min(expected, b - std::sqrt(b * b - c));
-        ++marble_beams;
-      }
-      ASSERT_NEAR(ranges[i], expected, 1e-3) << "side " << side << ", beam " << i;
-    }
-    EXPECT_GE(marble_beams, 10) << "side " << side;
+    SCOPED_TRACE(::testing::Message() << "side " << side);
+    const double section = sphereSectionRadius(radius, config.mount_height);
+    EXPECT_GE(expectBoxAndMarbleRanges(ranges, robot, config, marble, section), 10);
   }
 }
 
