@@ -458,6 +458,15 @@ int pixelsOnTheSphere(const CameraConfig& config, const Eigen::Vector3d& centre,
   return covered;
 }
 
+// The pixels a lone marble of radius r at `at` (on the floor of `grid`) shows in a frame
+// from the camera at the origin, by the frame's truth.
+int pixelsShown(const GridMap& grid, const CameraConfig& config, const Vec2& at, double r) {
+  RgbImage image;
+  CameraTruth truth;
+  renderCamera(Scene{&grid, 2.0, {{1, at, r}}}, cameraAtOrigin(config), config, &image, &truth);
+  return static_cast<int>(std::count(truth.marble_id.begin(), truth.marble_id.end(), 1));
+}
+
 // A marble cut by the image's left or right side, down to a sliver of a few pixels or
 // none: its pixels are exactly those whose rays meet its sphere (the column bounds of each
 // row band reach the image's edge columns).
@@ -473,14 +482,9 @@ TEST(CameraTest, AMarbleCutByTheImagesSideShowsEveryPixelItsSphereDoes) {
       for (const int side : {1, -1}) {
         const Vec2 at = dist * Vec2(std::cos(bearing), side * std::sin(bearing));
         const Eigen::Vector3d centre(at.x(), at.y(), r - config.mount_height);
-        RgbImage image;
-        CameraTruth truth;
-        renderCamera(Scene{&grid, 2.0, {{1, at, r}}}, cameraAtOrigin(config), config, &image,
-                     &truth);
         const int expected = pixelsOnTheSphere(config, centre, r);
-        const int shown =
-            static_cast<int>(std::count(truth.marble_id.begin(), truth.marble_id.end(), 1));
-        EXPECT_EQ(shown, expected) << "at " << dist << " m, " << extra << " rad, side " << side;
+        EXPECT_EQ(pixelsShown(grid, config, at, r), expected)
+            << "at " << dist << " m, " << extra << " rad, side " << side;
         slivers += expected > 0 && expected < 40;
       }
     }
@@ -499,14 +503,9 @@ TEST(CameraTest, AMarbleBesideTheLensCoversEveryPixelItsSphereDoes) {
     const Eigen::Vector3d centre(at.x(), at.y(), r - config.mount_height);
     ASSERT_LT(std::hypot(centre.x(), centre.z()), r);  // within the slab of the rows
     ASSERT_GT(centre.norm(), r);                       // the lens outside the sphere
-    RgbImage image;
-    CameraTruth truth;
-    renderCamera(Scene{&grid, 2.0, {{1, at, r}}}, cameraAtOrigin(config), config, &image, &truth);
     const int expected = pixelsOnTheSphere(config, centre, r);
     ASSERT_GT(expected, 1000) << at.transpose();
-    const int shown =
-        static_cast<int>(std::count(truth.marble_id.begin(), truth.marble_id.end(), 1));
-    EXPECT_NEAR(shown, expected, 0.01 * expected) << at.transpose();
+    EXPECT_NEAR(pixelsShown(grid, config, at, r), expected, 0.01 * expected) << at.transpose();
   }
 }
 
