@@ -152,15 +152,19 @@ TEST(OccupancyMap, ABeamFromVeryFarOutsideIsCutToTheMapFirst) {
 // 1e9 m west marks its cell occupied and clears the row west of it; a hit 1e9 m east of a
 // robot inside clears the row east of it and marks nothing occupied (its end is outside).
 TEST(OccupancyMap, ABeamWithOneEndVeryFarOutsideIsCutToTheMapToo) {
+  // One beam east, returning 1e9 m away (to the float's 64 m step).
+  const auto oneBeamEast = [](const Pose2D& robot) {
+    Scan scan = makeScan({}, robot);
+    scan.angle_min = 0.0;
+    scan.range_max = 3e9;
+    scan.ranges.assign({1e9f});
+    return scan;
+  };
   int col = 0, row = 0;
   {
     OccupancyMap map(smallGrid());  // x in [-5, 5)
     const Pose2D robot{-1e9, 0.05, 0.0};
-    Scan scan = makeScan({}, robot);
-    scan.angle_min = 0.0;
-    scan.range_max = 3e9;
-    scan.ranges.assign({1e9f});  // to x = 0.2 m, to the float's 64 m step: inside
-    map.integrate(scan, robot);
+    map.integrate(oneBeamEast(robot), robot);  // to x = 0.2 m: inside
     int occupied = 0, hit_col = -1;
     ASSERT_TRUE(map.cellOf(Vec2(-4.95, 0.05), &col, &row));
     for (int c = 0; c < map.width(); ++c) {
@@ -173,11 +177,7 @@ TEST(OccupancyMap, ABeamWithOneEndVeryFarOutsideIsCutToTheMapToo) {
   {
     OccupancyMap map(smallGrid());
     const Pose2D robot{0.05, 0.05, 0.0};
-    Scan scan = makeScan({}, robot);
-    scan.angle_min = 0.0;
-    scan.range_max = 3e9;
-    scan.ranges.assign({1e9f});
-    map.integrate(scan, robot);
+    map.integrate(oneBeamEast(robot), robot);
     ASSERT_TRUE(map.cellOf(Vec2(4.95, 0.05), &col, &row));
     EXPECT_TRUE(map.known(col, row) && map.logOdds(col, row) < 0.0) << "crossed on the way out";
     for (int r = 0; r < map.height(); ++r) {
