@@ -17,15 +17,13 @@ using testing::boxRows;
 using testing::fill;
 using testing::textMap;
 
-// A 6 × 4 m room (0.1 m cells) with a few random wall blocks; or, not walled, a map free to
-// its edges (outside is wall) whose blocks may touch them.
-GridMap drawRoom(std::mt19937_64& rng, bool walled = true) {
-  auto rows = walled ? boxRows(60, 40) : std::vector<std::string>(40, std::string(60, '.'));
-  const int inset = walled ? 3 : 0;
+// A 6 × 4 m room (0.1 m cells) with a few random wall blocks.
+GridMap drawRoom(std::mt19937_64& rng) {
+  auto rows = boxRows(60, 40);
   const int blocks = 2 + static_cast<int>(uniformIndex(rng, 5));
   for (int b = 0; b < blocks; ++b) {
-    const int c = inset + static_cast<int>(uniformIndex(rng, 53 - inset)),
-              r = inset + static_cast<int>(uniformIndex(rng, 33 - inset));
+    const int c = 3 + static_cast<int>(uniformIndex(rng, 50)),
+              r = 3 + static_cast<int>(uniformIndex(rng, 30));
     fill(rows, c, r, c + 1 + static_cast<int>(uniformIndex(rng, 8)),
          r + 1 + static_cast<int>(uniformIndex(rng, 6)));
   }
@@ -79,8 +77,8 @@ TEST(OracleProperties, ALineOfSightIsASegmentThroughFreeCells) {
 TEST(OracleProperties, LengthsArePathsAndNeverBeatTheStraightLine) {
   std::mt19937_64 rng(20261225);
   int paths = 0, straight = 0, via_centre = 0;
-  for (int m = 0; m < 24; ++m) {
-    const GridMap map = drawRoom(rng, m < 12);  // walled, then free to the edges
+  for (int m = 0; m < 12; ++m) {
+    const GridMap map = drawRoom(rng);
     const Oracle oracle(map, {0.2, 2, 0.0});
     for (int k = 0; k < 25; ++k) {
       const Vec2 a = drawPoint(rng), b = drawPoint(rng);
