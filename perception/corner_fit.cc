@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "perception/line_fit.h"
 
@@ -74,6 +75,43 @@ double rightCornerSse(std::span<const Vec2> points) {
     const double b = -first(0, 1) + second(0, 1);
     const double smallest = 0.5 * (a + c - std::sqrt((a - c) * (a - c) + 4.0 * b * b));
     best = std::min(best, std::max(0.0, smallest));
+  }
+  return best;
+}
+
+// For fixed directions each face's best line passes through its points' mean, and its SSE is
+// the scatter along the face's normal: nᵀ C n. Prefix sums make each split O(1).
+double alignedCornerSse(std::span<const Vec2> points, const Vec2& axis) {
+  const std::size_t n = points.size();
+  if (n == 0) return 0.0;
+  const Vec2 across(-axis.y(), axis.x());
+  // Coordinates along the two axes, about the first point.
+  std::vector<Vec2> uv(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 d = points[i] - points[0];
+    uv[i] = Vec2(d.dot(axis), d.dot(across));
+  }
+  // Σ of one coordinate and its square over [0, k): the scatter of that coordinate.
+  auto scatterOf = [&](int coordinate) {
+    std::vector<double> sum(n + 1, 0.0), squares(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = uv[i](coordinate);
+      sum[i + 1] = sum[i] + v;
+      squares[i + 1] = squares[i] + v * v;
+    }
+    return [sum, squares](std::size_t from, std::size_t to) {
+      const double m = static_cast<double>(to - from);
+      if (m < 2.0) return 0.0;
+      const double s = sum[to] - sum[from];
+      return std::max(0.0, squares[to] - squares[from] - s * s / m);
+    };
+  };
+  // A face along `axis` has its residuals in the `across` coordinate, and the other way round.
+  const auto along_u = scatterOf(1), along_v = scatterOf(0);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k <= n; ++k) {
+    best = std::min(best, along_u(0, k) + along_v(k, n));
+    best = std::min(best, along_v(0, k) + along_u(k, n));
   }
   return best;
 }

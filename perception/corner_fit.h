@@ -18,4 +18,11 @@ double twoLineSse(std::span<const Vec2> points);
 // points or more on each side; 0 below 4 points.
 double rightCornerSse(std::span<const Vec2> points);
 
+// SSE of the best right-angled corner with its faces along the building's axes (`axis`, a
+// unit vector, and its quarter turn): two lines of fixed directions, the first through
+// points[0, k) and the second through points[k, n), over every split k in [0, n] (a face
+// may hold one point or none: a straight face along an axis is a corner too) and both ways
+// round. Two parameters and the split, as many as the circle of the section radius.
+double alignedCornerSse(std::span<const Vec2> points, const Vec2& axis);
+
 }  // namespace marblebot::perception

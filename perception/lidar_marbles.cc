@@ -86,7 +86,8 @@ double circleRmsLowerBound(double a, double radius, std::size_t n) {
 // `kasa` is the window's algebraic fit when the caller has it already.
 std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sensor,
                                    const LidarMarbleConfig& config, std::string* why = nullptr,
-                                   std::optional<Circle> kasa_given = std::nullopt) {
+                                   std::optional<Circle> kasa_given = std::nullopt,
+                                   bool at_sweep_edge = false) {
   auto reject = [&](const char* reason) -> std::optional<Candidate> {
     if (why) *why = reason;
     return std::nullopt;
@@ -142,6 +143,14 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   // make the window a corner.
   if ((rightCornerSse(points) - sse(fixed.rms)) / s2 < config.right_corner_chi2)
     return reject("right-angled corner fits as well");
+  // ... nor a right-angled corner with its faces along the building's axes (as many
+  // parameters as the circle). A window at the sweep's edge has no context on that side for
+  // the corner-with-faces tests, so there the circle must fit clearly better by itself.
+  if (config.building_axis) {
+    const double worse = (alignedCornerSse(points, *config.building_axis) - sse(fixed.rms)) / s2;
+    if (worse < (at_sweep_edge ? config.aligned_edge_chi2 : config.aligned_corner_chi2))
+      return reject("corner along the building's axes fits as well");
+  }
   Candidate c;
   c.fixed = fixed;
   c.free_radius = free.radius;
@@ -268,6 +277,12 @@ bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::si
   return false;
 }
 
+// Wilson–Hilferty's χ² quantile: dof (1 − 2/9dof + z √(2/9dof))³.
+double chi2Quantile(double dof, double z) {
+  const double a = 2.0 / (9.0 * dof);
+  return dof * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+}
+
 // A convex corner of a block seen far away: the window and up to `faces_context` points of
 // its segment beyond each end are explained, within the noise, by two straight faces. A
 // marble's flanking beams leave it; a corner's faces go on past the window, and with them
@@ -283,14 +298,28 @@ bool cornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin, st
   const double dof = static_cast<double>(n) - 4.0;
   const double s2 = noiseVariance(config);
   const double sse = twoLineSse(segment_points.subspan(b, n));
-  // χ² quantile by Wilson–Hilferty: dof (1 − 2/9dof + z √(2/9dof))³.
-  const double a = 2.0 / (9.0 * dof);
   // Context on both sides is what a corner gives and a marble rarely does (a marble
   // touches one wall far more often than two): a looser quantile there costs little.
   const bool both_sides = b < begin && e > end;
   const double z = both_sides ? config.faces_z_both_sides : config.faces_z;
-  const double quantile = dof * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
-  return sse / s2 < quantile;
+  return sse / s2 < chi2Quantile(dof, z);
+}
+
+// A block's corner with its faces along the building's axes (test 6c): the window and up to
+// `aligned_faces_context` points of its segment beyond its ends are explained within the
+// noise by the aligned corner model (two parameters). Stronger than the free corner of
+// `cornerWithFaces` (four parameters): with the faces' directions known, each point beyond
+// the window must lie on a face's line, where a marble's flanking beams leave it.
+bool alignedCornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin,
+                            std::size_t end, const LidarMarbleConfig& config) {
+  if (!config.building_axis || config.aligned_faces_context <= 0) return false;
+  const std::size_t k = static_cast<std::size_t>(config.aligned_faces_context);
+  const std::size_t b = begin >= k ? begin - k : 0;
+  const std::size_t e = std::min(segment_points.size(), end + k);
+  if (e - b < end - begin + k) return false;  // too little context to tell
+  const double sse = alignedCornerSse(segment_points.subspan(b, e - b), *config.building_axis);
+  return sse / noiseVariance(config) <
+         chi2Quantile(static_cast<double>(e - b) - 2.0, config.aligned_faces_z);
 }
 
 }  // namespace
@@ -342,8 +371,13 @@ std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments
         if (!kasa || std::abs(kasa->radius - section) > kasa_tolerance) continue;
         if (circleRmsLowerBound(algebraic_rms, section, e - i) > config.allowedRms()) continue;
         const auto window = std::span<const Vec2>(points).subspan(i, e - i);
-        auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa);
-        if (c && cornerWithFaces(points, i, e, config)) c.reset();
+        const bool at_edge =
+            config.sweep_beams > 0 &&
+            (segments[s][i].beam == 0 || segments[s][e - 1].beam == config.sweep_beams - 1);
+        auto c = tryWindow(window, sensor_in_robot, config, nullptr, kasa, at_edge);
+        if (c &&
+            (cornerWithFaces(points, i, e, config) || alignedCornerWithFaces(points, i, e, config)))
+          c.reset();
         if (c && !wallRunsInto(segments[s], i, e, c->fixed, sensor_in_robot, config) &&
             !seenThrough(segments, s, i, e, c->fixed.centre, sensor_in_robot, open_angles,
                          config)) {

@@ -14,8 +14,12 @@
 //  - a circle explains the points significantly better than a straight line, and two lines
 //    meeting at a corner do not explain them significantly better than the circle (sums of
 //    squares in units of σ²: the tests weigh what the points can tell at this noise),
-//  - two straight faces do not explain the window with two points beyond each end (a
-//    block's corner seen far away, its faces going on past the window),
+//  - a right-angled corner with its faces along the building's axes (known from the
+//    sweep's walls, perception/building_axes.h) fits no better than the circle, and at
+//    the sweep's first or last beam clearly worse,
+//  - two straight faces do not explain the window with two points beyond each end, nor
+//    the aligned corner with four (a block's corner seen far away, its faces going on
+//    past the window),
 //  - no other beam of the sweep sees through the circle (crosses it well inside its edge
 //    and returns from behind it, or not at all), which rejects wall corners the tests
 //    above let pass, and
@@ -26,6 +30,7 @@
 // covers just the arc passes, whatever the wall beside it does.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -52,6 +57,15 @@ struct LidarMarbleConfig {
   double corner_chi2 = 6.0;           // (SSE circle − SSE two lines) / σ² at most this
   double right_corner_chi2 = -1.0;    // (SSE right-angled corner − SSE circle) / σ² at
                                       // least this (−inf: off)
+  // The building's axes (per sweep, perception/building_axes.h; nullopt: tests 5c, 6c off):
+  // a corner with its faces along them has two parameters, as many as the circle.
+  std::optional<Vec2> building_axis;  // robot frame, unit
+  double aligned_corner_chi2 = -1.0;  // (SSE aligned corner − SSE circle) / σ² at least this
+  double aligned_edge_chi2 = 2.0;     // ... for a window at the sweep's first or last beam
+  int aligned_faces_context = 4;      // points beyond the window's ends for test 6c (0: off)
+  double aligned_faces_z = 2.0;       // ... the aligned corner explaining window + context
+                                      // below this χ² quantile makes it a block's corner
+  int sweep_beams = 0;                // beams in the sweep (per sweep; 0: no window is at its edge)
   int faces_context = 2;  // points beyond each end for the corner-with-faces test (0: off)
   double faces_z = 0.0;   // ... two lines explaining window + context below this χ² quantile
                           // (z-score: 0 = the median) make it a block's corner

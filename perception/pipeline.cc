@@ -7,6 +7,7 @@
 
 #include "common/config_file.h"
 #include "common/input_error.h"
+#include "perception/building_axes.h"
 #include "perception/incremental_lines.h"
 #include "perception/split_and_merge.h"
 
@@ -103,6 +104,12 @@ ScanResult Pipeline::processScan(std::int64_t tick, const Scan& scan, const Pose
   LidarMarbleConfig lidar = config_.lidar;
   lidar.beam_height = scan.mount_height;
   lidar.noise_sigma = result.noise_sigma;
+  // The building's axes from the sweep's wall lines, before marble arcs are taken out:
+  // arcs are no lines, and walls are most of a sweep.
+  result.building_axis = buildingAxis(
+      extractLines(segments, LineAlgorithm::kSplitAndMerge, result.noise_sigma), config_.axes);
+  lidar.building_axis = result.building_axis;
+  lidar.sweep_beams = static_cast<int>(scan.ranges.size());
   result.marbles = detectLidarMarbles(segments, scan.mount, robot, lidar, noReturnAngles(scan));
 
   // Marble arcs are no walls: lines and the map leave their beams out.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/building_axes.h"
 #include "perception/camera_marbles.h"
 #include "perception/lidar_marbles.h"
 #include "perception/line_extraction.h"
@@ -27,6 +28,7 @@ struct PipelineConfig {
   NoiseConfig noise;  // the σ the line and marble tolerances scale with
   LineConfig lines;
   LidarMarbleConfig lidar;
+  BuildingAxesConfig axes;  // the building's axes the lidar's aligned corner tests use
   CameraMarbleConfig camera;
   FusionConfig fusion;
   OccupancyConfig map;
@@ -64,7 +66,8 @@ std::optional<InputProblem> checkFrame(const CameraFrame& frame, int pixel_forma
 struct ScanResult {
   std::vector<Line> lines;  // robot frame
   std::vector<LidarMarble> marbles;
-  double noise_sigma = 0.0;  // m, the σ the detectors used for this sweep
+  double noise_sigma = 0.0;           // m, the σ the detectors used for this sweep
+  std::optional<Vec2> building_axis;  // robot frame: the axes the lidar marble tests used
 };
 
 class Pipeline {

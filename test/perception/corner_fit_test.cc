@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -59,6 +60,44 @@ TEST(CornerFit, FivePointsOnAnArcAreNoTwoLines) {
   std::vector<Vec2> five;
   for (int i = 0; i < 5; ++i) five.emplace_back(std::cos(0.3 * i), std::sin(0.3 * i));
   EXPECT_GT(twoLineSse(five), 1e-6);
+}
+
+// The corner along the building's axes: exact on a right-angled corner whose faces lie along
+// the axes, whichever axis the first face follows; not on the same corner turned off them.
+TEST(CornerFit, ACornerAlongTheAxesFitsTheAlignedModelExactly) {
+  const Vec2 axis(std::cos(0.4), std::sin(0.4));
+  for (double theta : {0.4, 0.4 + M_PI / 2, 0.4 + M_PI, 0.4 - M_PI / 2}) {
+    const std::vector<Vec2> points = corner(theta + M_PI / 2, theta);
+    EXPECT_NEAR(alignedCornerSse(points, axis), 0.0, 1e-12) << theta;
+  }
+  // Turned by 0.1 rad off the axes: each face's points spread across its fixed direction.
+  EXPECT_GT(alignedCornerSse(corner(0.5 + M_PI / 2, 0.5), axis), 1e-3);
+}
+
+// A straight face along an axis is a corner with all its points on one face; a face off the
+// axes is none.
+TEST(CornerFit, AStraightFaceAlongAnAxisFitsTheAlignedModelExactly) {
+  std::vector<Vec2> along, off;
+  for (int i = 0; i < 6; ++i) {
+    along.emplace_back(2.0 + 0.1 * i, 1.0);  // along x, the axis's quarter turn is y
+    off.emplace_back(2.0 + 0.1 * i, 1.0 + 0.05 * i);
+  }
+  EXPECT_NEAR(alignedCornerSse(along, Vec2(0.0, 1.0)), 0.0, 1e-12);
+  EXPECT_GT(alignedCornerSse(off, Vec2(0.0, 1.0)), 1e-3);
+}
+
+// The split is searched over every point: a corner whose apex lies next to a window's end
+// (one point on the second face) is exact too, and five points of an arc are no corner.
+TEST(CornerFit, TheAlignedSplitReachesTheWindowsEnds) {
+  std::vector<Vec2> hook;
+  for (int i = 0; i < 5; ++i) hook.emplace_back(0.2 * i, 0.0);
+  hook.emplace_back(0.8, 0.3);
+  EXPECT_NEAR(alignedCornerSse(hook, Vec2(1.0, 0.0)), 0.0, 1e-12);
+  std::reverse(hook.begin(), hook.end());
+  EXPECT_NEAR(alignedCornerSse(hook, Vec2(1.0, 0.0)), 0.0, 1e-12);
+  std::vector<Vec2> arc;
+  for (int i = 0; i < 5; ++i) arc.emplace_back(std::cos(0.3 * i), std::sin(0.3 * i));
+  EXPECT_GT(alignedCornerSse(arc, Vec2(1.0, 0.0)), 1e-3);
 }
 
 }  // namespace

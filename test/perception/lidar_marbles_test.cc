@@ -219,7 +219,7 @@ TEST(LidarMarbles, AFarBlockCornerAtHighNoiseIsNoMarble) {
 // the far corner detections left on the tuning seeds): one face shows three to five points,
 // the other one to three. Where only a point or two lie beyond the window, they and the
 // window's end points make a short face that cuts the circle (short_face_points).
-int farBlockDetections(const LidarMarbleConfig& base) {
+int farBlockDetections(const LidarMarbleConfig& base, double side = 1.0) {
   int detections = 0;
   for (double d : {6.0, 7.0, 8.0, 9.0, 9.8})
     for (double off : {0.0, 0.15, 0.3, 0.45, 0.6, 0.75}) {
@@ -227,7 +227,8 @@ int farBlockDetections(const LidarMarbleConfig& base) {
       // block at `off` rad from its diagonal.
       const double bearing = off - M_PI / 4;
       const Vec2 near = d * Vec2(std::cos(bearing), std::sin(bearing));
-      const Vec2 a = near, b = near + Vec2(1, 0), c = near + Vec2(1, 1), e = near + Vec2(0, 1);
+      const Vec2 a = near, b = near + Vec2(side, 0), c = near + Vec2(side, side),
+                 e = near + Vec2(0, side);
       SyntheticWorld world{{{a, b}, {b, c}, {c, e}, {e, a}}, {}};
       for (unsigned seed = 1; seed <= 20; ++seed) {
         const Scan scan = makeScan(world, Pose2D{}, 0.03, seed);
@@ -242,6 +243,17 @@ int farBlockDetections(const LidarMarbleConfig& base) {
   return detections;
 }
 
+// Every test of a window's context off (short faces, faces beyond the window, free and
+// aligned, a wall running into it): the window's own model tests judge alone.
+LidarMarbleConfig contextTestsOff() {
+  LidarMarbleConfig config;
+  config.short_face_points = 0;
+  config.faces_context = 0;
+  config.aligned_faces_context = 0;
+  config.wall_run_points = 1000;
+  return config;
+}
+
 TEST(LidarMarbles, AFarBlockSeenOffItsDiagonalIsRarelyAMarble) {
   // Without the short-face test: 17 of 600.
   EXPECT_LE(farBlockDetections(LidarMarbleConfig{}), 2) << "of 600 sweeps";
@@ -251,16 +263,92 @@ TEST(LidarMarbles, AFarBlockSeenOffItsDiagonalIsRarelyAMarble) {
 // most of those far block corners: the window's own points fit two perpendicular faces
 // within the noise, an arc's do not.
 TEST(LidarMarbles, ARightAngledCornerFitsAFarBlocksPointsBetterThanACircle) {
-  LidarMarbleConfig context_off;
-  context_off.short_face_points = 0;
-  context_off.faces_context = 0;
-  context_off.wall_run_points = 1000;
+  const LidarMarbleConfig context_off = contextTestsOff();
   LidarMarbleConfig without = context_off;
   without.right_corner_chi2 = -std::numeric_limits<double>::infinity();
   const int with_test = farBlockDetections(context_off);
   const int without_test = farBlockDetections(without);
   EXPECT_GE(without_test, 20) << "of 600 sweeps: the far blocks should test the corner model";
   EXPECT_LE(with_test, without_test / 2) << "of 600 sweeps, " << without_test << " without it";
+}
+
+// The corner with its faces along the building's axes (test 5c), every test of a corner's
+// context and the free right-angled corner off: known directions leave the corner model as
+// many parameters as the circle, and the far block's own points fit it.
+TEST(LidarMarbles, ACornerAlongTheBuildingsAxesFitsAFarBlocksPointsBetterThanACircle) {
+  LidarMarbleConfig without = contextTestsOff();
+  without.right_corner_chi2 = -std::numeric_limits<double>::infinity();
+  LidarMarbleConfig with = without;
+  with.building_axis = Vec2(1.0, 0.0);  // the far blocks' faces run along x and y
+  const int with_test = farBlockDetections(with);
+  const int without_test = farBlockDetections(without);
+  EXPECT_GE(without_test, 40) << "of 600 sweeps: the far blocks should test the corner model";
+  EXPECT_LE(with_test, without_test / 3) << "of 600 sweeps, " << without_test << " without it";
+}
+
+// The aligned corner with the window's context (test 6c) alone, the window's own corner
+// tests off: a 3 m block's faces go on past the window along the axes.
+TEST(LidarMarbles, AlignedFacesBeyondTheWindowRejectAFarBlock) {
+  LidarMarbleConfig with = contextTestsOff();
+  with.aligned_faces_context = LidarMarbleConfig{}.aligned_faces_context;
+  with.right_corner_chi2 = with.aligned_corner_chi2 = with.aligned_edge_chi2 =
+      -std::numeric_limits<double>::infinity();
+  with.building_axis = Vec2(1.0, 0.0);
+  LidarMarbleConfig without = with;
+  without.aligned_faces_context = 0;
+  const int with_test = farBlockDetections(with, 3.0);
+  const int without_test = farBlockDetections(without, 3.0);
+  EXPECT_GE(without_test, 40) << "of 600 sweeps";
+  EXPECT_LE(with_test, without_test / 3) << "of 600 sweeps, " << without_test << " without it";
+}
+
+// The aligned tests cost far marbles little, whatever the axes' direction to the view.
+TEST(LidarMarbles, FarMarblesAtHighNoiseAreMostlyFoundWithTheAxesKnown) {
+  for (double axis : {0.0, 0.4, M_PI / 4}) {
+    int found = 0, tries = 0;
+    for (double d : {6.0, 7.0, 8.0})
+      for (unsigned seed = 1; seed <= 10; ++seed) {
+        const Vec2 centre(d, 0.2 * d);
+        const Scan scan = makeScan(SyntheticWorld{{}, {{centre, kSection}}}, Pose2D{}, 0.03, seed);
+        LidarMarbleConfig config;
+        config.noise_sigma = 0.03;
+        config.building_axis = Vec2(std::cos(axis), std::sin(axis));
+        const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+        const auto marbles = detectLidarMarbles(segments, scan.mount, Pose2D{}, config);
+        ++tries;
+        found += marbles.size() == 1 && (marbles[0].world - centre).norm() < 0.15;
+      }
+    EXPECT_GE(found, 27) << "of " << tries << ", axis " << axis;
+  }
+}
+
+// A window at the sweep's first or last beam meets `aligned_edge_chi2`, one inside it
+// `aligned_corner_chi2`: with the edge's bound out of reach, a marble cut by either edge is
+// found only on the beams short of it. Without the sweep's beam count no end is the edge.
+TEST(LidarMarbles, AWindowAtTheSweepsEdgeMeetsTheEdgeBound) {
+  for (double side : {-1.0, 1.0}) {
+    const double bearing = side * (2.26889 - 0.1);  // the edge beam cuts the arc's rim
+    const Vec2 centre = 3.0 * Vec2(std::cos(bearing), std::sin(bearing));
+    const Scan scan = makeScan(SyntheticWorld{{}, {{centre, kSection}}}, Pose2D{});
+    const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+    LidarMarbleConfig config;
+    config.noise_sigma = 0.005;
+    config.building_axis = Vec2(1.0, 0.0);
+    config.sweep_beams = static_cast<int>(scan.ranges.size());
+    const auto free = detectLidarMarbles(segments, scan.mount, Pose2D{}, config);
+    ASSERT_EQ(free.size(), 1u) << side;
+    const int edge_beam = side < 0 ? 0 : config.sweep_beams - 1;
+    EXPECT_TRUE(free[0].first_beam == edge_beam || free[0].last_beam == edge_beam) << side;
+    config.aligned_edge_chi2 = 1e9;
+    const auto cut = detectLidarMarbles(segments, scan.mount, Pose2D{}, config);
+    ASSERT_EQ(cut.size(), 1u) << side;
+    EXPECT_NE(side < 0 ? cut[0].first_beam : cut[0].last_beam, edge_beam) << side;
+    EXPECT_LT((cut[0].world - centre).norm(), 0.05) << side;
+    config.sweep_beams = 0;
+    const auto unknown = detectLidarMarbles(segments, scan.mount, Pose2D{}, config);
+    ASSERT_EQ(unknown.size(), 1u) << side;
+    EXPECT_TRUE(unknown[0].first_beam == edge_beam || unknown[0].last_beam == edge_beam) << side;
+  }
 }
 
 // The 45° block of AFarBlockCornerAtHighNoiseIsNoMarble, 4–7 m away and up to 0.3 rad off the

@@ -274,6 +274,63 @@ TEST(Pipeline, UsesTheSweepsMountHeight) {
   EXPECT_TRUE(Pipeline().processScan(0, scan, Pose2D{}).marbles.empty());
 }
 
+// The building's axes come from the sweep's own wall lines, in the robot frame: a room
+// turned 0.3 rad in the world, seen from a robot heading 1.0 rad, has its axes at -0.7 rad
+// (modulo a quarter turn); a marble in the open gives none.
+TEST(Pipeline, TheBuildingsAxesComeFromTheSweepsWalls) {
+  const double turn = 0.3;
+  auto at = [&](double x, double y) {
+    return Vec2(x * std::cos(turn) - y * std::sin(turn), x * std::sin(turn) + y * std::cos(turn));
+  };
+  const Vec2 a = at(-4, -3), b = at(4, -3), c = at(4, 3), d = at(-4, 3);
+  const Pose2D pose{0.5, 0.2, 1.0};
+  const Scan room = testing::makeScan({{{a, b}, {b, c}, {c, d}, {d, a}}, {}}, pose, 0.01);
+  const ScanResult result = Pipeline().processScan(0, room, pose);
+  ASSERT_TRUE(result.building_axis);
+  const double angle = std::atan2(result.building_axis->y(), result.building_axis->x());
+  EXPECT_LT(std::abs(std::remainder(angle - (turn - pose.theta), M_PI / 2)), 0.01);
+  const double section = std::sqrt(0.25 - 0.01);
+  const Scan open = testing::makeScan({{}, {{Vec2(2.5, 0.0), section}}}, Pose2D{});
+  EXPECT_FALSE(Pipeline().processScan(0, open, Pose2D{}).building_axis);
+}
+
+// The pipeline hands the sweep's axes to the lidar marble tests: far 1 m blocks beside walls
+// that run along the same axes give a fraction of the marbles that the same pipeline gives
+// with the aligned corner tests off (the other corner tests off in both).
+TEST(Pipeline, TheLidarMarbleTestsUseTheSweepsAxes) {
+  PipelineConfig on;
+  on.lidar.short_face_points = 0;
+  on.lidar.faces_context = 0;
+  on.lidar.wall_run_points = 1000;
+  on.lidar.right_corner_chi2 = -std::numeric_limits<double>::infinity();
+  PipelineConfig off = on;
+  off.lidar.aligned_corner_chi2 = off.lidar.aligned_edge_chi2 =
+      -std::numeric_limits<double>::infinity();
+  off.lidar.aligned_faces_context = 0;
+  auto detections = [](const PipelineConfig& config) {
+    int n = 0;
+    for (double d : {6.0, 7.0, 8.0, 9.0})
+      for (double off_diagonal : {0.0, 0.3, 0.6}) {
+        const double bearing = off_diagonal - M_PI / 4;
+        const Vec2 near = d * Vec2(std::cos(bearing), std::sin(bearing));
+        const Vec2 a = near, b = near + Vec2(1, 0), c = near + Vec2(1, 1), e = near + Vec2(0, 1);
+        // Walls along x and y behind the sensor and to its left, clear of the block's view.
+        const Vec2 p(-3, -9), q(-3, 4), r(9, 4);
+        const testing::SyntheticWorld world{{{a, b}, {b, c}, {c, e}, {e, a}, {p, q}, {q, r}}, {}};
+        for (unsigned seed = 1; seed <= 10; ++seed) {
+          Pipeline pipeline(config);
+          n += static_cast<int>(
+              pipeline.processScan(0, testing::makeScan(world, Pose2D{}, 0.03, seed), Pose2D{})
+                  .marbles.size());
+        }
+      }
+    return n;
+  };
+  const int with_axes = detections(on), without = detections(off);
+  EXPECT_GE(without, 6) << "in 120 sweeps: the far blocks should test the corner models";
+  EXPECT_LE(with_axes, without / 2) << "in 120 sweeps, " << without << " without the axes";
+}
+
 // A marble's beams are left out of the map (a marble is no wall): no cell on or around it
 // is marked occupied, while the wall beside its shadow is.
 TEST(Pipeline, AMarblesBeamsAreLeftOutOfTheMap) {

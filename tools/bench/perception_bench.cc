@@ -4,9 +4,11 @@
 // scan, camera marble detection per 320 × 240 frame. A fixed set of 64 poses, cycled.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 
 #include "common/world.h"
+#include "perception/building_axes.h"
 #include "perception/incremental_lines.h"
 #include "perception/lidar_marbles.h"
 #include "perception/pipeline.h"
@@ -29,6 +31,7 @@ struct Data {
   std::vector<Scan> scans;
   std::vector<std::vector<Segment>> segments;
   std::vector<std::vector<double>> open_angles;  // beams with no return, per scan
+  std::vector<std::optional<Vec2>> axes;         // the building's axes, per scan
   std::vector<sim::RgbImage> images;
   std::vector<Pose2D> poses;
   sim::CameraConfig camera;
@@ -68,6 +71,8 @@ const Data& data() {
       scan.ranges = ranges;
       out.segments.push_back(splitSegments(scanPoints(scan, pose), scan.angle_increment));
       out.open_angles.push_back(noReturnAngles(scan));
+      out.axes.push_back(
+          buildingAxis(splitAndMerge(out.segments.back(), LineConfig{}), BuildingAxesConfig{}));
       out.scans.push_back(std::move(scan));
       sim::RgbImage image;
       sim::renderCamera(scene, pose, out.camera, &image);
@@ -119,10 +124,20 @@ void BM_NoiseEstimate(benchmark::State& state) {
             [&](std::size_t k, std::size_t) { return estimateRangeNoise(data().segments[k]); });
 }
 
+// The building's axes of a sweep: its lines (split-and-merge) and their vote.
+void BM_BuildingAxes(benchmark::State& state) {
+  const LineConfig config;
+  overPoses(state, [&](std::size_t k, std::size_t) {
+    return buildingAxis(splitAndMerge(data().segments[k], config), BuildingAxesConfig{});
+  });
+}
+
 void BM_LidarMarbles(benchmark::State& state) {
   const Data& d = data();
-  const LidarMarbleConfig config;
   overPoses(state, [&](std::size_t k, std::size_t) {
+    LidarMarbleConfig config;
+    config.building_axis = d.axes[k];
+    config.sweep_beams = static_cast<int>(d.scans[k].ranges.size());
     return detectLidarMarbles(d.segments[k], d.scans[k].mount, d.poses[k], config,
                               d.open_angles[k]);
   });
@@ -158,6 +173,7 @@ BENCHMARK(BM_Preprocess);
 BENCHMARK(BM_IncrementalLines);
 BENCHMARK(BM_SplitAndMerge);
 BENCHMARK(BM_NoiseEstimate);
+BENCHMARK(BM_BuildingAxes);
 BENCHMARK(BM_LidarMarbles);
 // Process CPU time: OpenCV may run work on its own threads, which thread time would miss.
 // The 64 frames (15 MB) do not stay in the caches: each frame is read from memory, where a

@@ -240,6 +240,7 @@ void scoreLidarAt(const World& world, const FreeSpace& free,
       const Vec2 rb = toParent(inverse(pose), m.position);
       LidarMarbleConfig used = config;  // the σ the detector used for this sweep
       used.noise_sigma = result.noise_sigma;
+      used.building_axis = result.building_axis;
       std::cerr << "lidar miss at " << rb.x() << " " << rb.y() << ": range "
                 << (m.position - pose.position()).norm() << " beams " << n << " at_wall " << at_wall
                 << " points " << arc.size() << ": " << explainArc(arc, data.scan.mount, used)
