@@ -7,6 +7,7 @@
 #include <string>
 
 #include "perception/chord_screen.h"
+#include "perception/corner_context.h"
 #include "perception/corner_fit.h"
 #include "perception/line_fit.h"
 
@@ -20,12 +21,6 @@ struct Candidate {
   Circle fixed;  // centre from the fixed-radius fit
   double free_radius = 0.0;
 };
-
-// σ² of the model tests, in m² (floored, so that a σ of 0 cannot divide by zero).
-double noiseVariance(const LidarMarbleConfig& config) {
-  const double sigma = std::max(config.noise_sigma, 1e-4);
-  return sigma * sigma;
-}
 
 double arcSpan(std::span<const Vec2> points, const Vec2& centre) {
   const Vec2 a = points.front() - centre, b = points.back() - centre;
@@ -117,7 +112,7 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   // points at 8 m) is judged by what its points can tell, not by fixed ratios that only
   // many points meet.
   const double n = static_cast<double>(points.size());
-  const double s2 = noiseVariance(config);
+  const double s2 = config.noiseVariance();
   auto sse = [n](double rms) { return rms * rms * n; };
   // The radius: the free fit must not explain the points significantly better than the
   // section radius does (and never be far off).
@@ -277,51 +272,6 @@ bool wallRunsInto(std::span<const ScanPoint> segment, std::size_t begin, std::si
   return false;
 }
 
-// Wilson–Hilferty's χ² quantile: dof (1 − 2/9dof + z √(2/9dof))³.
-double chi2Quantile(double dof, double z) {
-  const double a = 2.0 / (9.0 * dof);
-  return dof * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
-}
-
-// A convex corner of a block seen far away: the window and up to `faces_context` points of
-// its segment beyond each end are explained, within the noise, by two straight faces. A
-// marble's flanking beams leave it; a corner's faces go on past the window, and with them
-// the two-line model gains points that the circle cannot take.
-bool cornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin, std::size_t end,
-                     const LidarMarbleConfig& config) {
-  if (config.faces_context <= 0) return false;
-  const std::size_t k = static_cast<std::size_t>(config.faces_context);
-  const std::size_t b = begin >= k ? begin - k : 0;
-  const std::size_t e = std::min(segment_points.size(), end + k);
-  if (e - b < end - begin + k) return false;  // too little context to tell
-  const std::size_t n = e - b;
-  const double dof = static_cast<double>(n) - 4.0;
-  const double s2 = noiseVariance(config);
-  const double sse = twoLineSse(segment_points.subspan(b, n));
-  // Context on both sides is what a corner gives and a marble rarely does (a marble
-  // touches one wall far more often than two): a looser quantile there costs little.
-  const bool both_sides = b < begin && e > end;
-  const double z = both_sides ? config.faces_z_both_sides : config.faces_z;
-  return sse / s2 < chi2Quantile(dof, z);
-}
-
-// A block's corner with its faces along the building's axes (test 6c): the window and up to
-// `aligned_faces_context` points of its segment beyond its ends are explained within the
-// noise by the aligned corner model (two parameters). Stronger than the free corner of
-// `cornerWithFaces` (four parameters): with the faces' directions known, each point beyond
-// the window must lie on a face's line, where a marble's flanking beams leave it.
-bool alignedCornerWithFaces(std::span<const Vec2> segment_points, std::size_t begin,
-                            std::size_t end, const LidarMarbleConfig& config) {
-  if (!config.building_axis || config.aligned_faces_context <= 0) return false;
-  const std::size_t k = static_cast<std::size_t>(config.aligned_faces_context);
-  const std::size_t b = begin >= k ? begin - k : 0;
-  const std::size_t e = std::min(segment_points.size(), end + k);
-  if (e - b < end - begin + k) return false;  // too little context to tell
-  const double sse = alignedCornerSse(segment_points.subspan(b, e - b), *config.building_axis);
-  return sse / noiseVariance(config) <
-         chi2Quantile(static_cast<double>(e - b) - 2.0, config.aligned_faces_z);
-}
-
 }  // namespace
 
 std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
@@ -331,6 +281,12 @@ std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
     return "too few points";
   tryWindow(points, sensor, config, &why);
   return why;
+}
+
+// Floored, so that a σ of 0 cannot divide by zero.
+double LidarMarbleConfig::noiseVariance() const {
+  const double sigma = std::max(noise_sigma, 1e-4);
+  return sigma * sigma;
 }
 
 double LidarMarbleConfig::sectionRadius() const {

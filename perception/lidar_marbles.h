@@ -83,6 +83,7 @@ struct LidarMarbleConfig {
   double max_range = 10.0;       // m, from the sensor
 
   double sectionRadius() const;
+  double noiseVariance() const;  // σ² of the model tests, m²
   double allowedRms() const { return rms_base + 1.5 * noise_sigma; }
 };
 

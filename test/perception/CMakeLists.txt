@@ -1,7 +1,7 @@
 marblebot_test(perception_unit_tests
   SOURCES scan_points_test.cc line_fit_test.cc lines_test.cc lidar_marbles_test.cc
           camera_marbles_test.cc camera_cone_test.cc fusion_test.cc occupancy_map_test.cc occupancy_map_properties_test.cc pipeline_test.cc
-          sensor_pairing_test.cc circle_fit_test.cc corner_fit_test.cc building_axes_test.cc chord_screen_test.cc
+          sensor_pairing_test.cc circle_fit_test.cc corner_fit_test.cc corner_context_test.cc building_axes_test.cc chord_screen_test.cc
           floor_sphere_test.cc
   DEPS marblebot_perception PkgConfig::YAMLCPP)
 marblebot_test_paths(perception_unit_tests)  # rendered frames in test/perception/data

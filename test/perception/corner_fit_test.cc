@@ -100,5 +100,29 @@ TEST(CornerFit, TheAlignedSplitReachesTheWindowsEnds) {
   EXPECT_GT(alignedCornerSse(arc, Vec2(1.0, 0.0)), 1e-3);
 }
 
+// Two points make a face of known direction no better than any other number: off the axes
+// they leave a residual (only one point on a face is free).
+TEST(CornerFit, TwoPointsOffTheAxesAreNoAlignedFace) {
+  std::vector<Vec2> points;
+  for (int i = 0; i < 4; ++i) points.emplace_back(0.2 * i, 0.0);
+  points.emplace_back(0.7, 0.2);
+  points.emplace_back(0.9, 0.4);  // the last two on a 45° line, along neither axis
+  EXPECT_GT(alignedCornerSse(points, Vec2(1.0, 0.0)), 0.005);
+}
+
+// The sums are taken about the first point, so that a corner far from the frame's origin
+// fits as exactly as one beside it (sums of squares about the origin would cancel there).
+TEST(CornerFit, TheAlignedCornerFitsAsExactlyFarFromTheOrigin) {
+  const Vec2 axis(std::cos(0.4), std::sin(0.4));
+  std::vector<Vec2> near = corner(0.4 + M_PI / 2, 0.4);
+  for (std::size_t i = 0; i < near.size(); ++i)
+    near[i] += 0.01 * Vec2(std::sin(3.0 * i), std::cos(5.0 * i));
+  std::vector<Vec2> far = near;
+  for (Vec2& p : far) p += Vec2(3e4, -2e4);
+  const double sse = alignedCornerSse(near, axis);
+  ASSERT_GT(sse, 1e-4);
+  EXPECT_NEAR(alignedCornerSse(far, axis), sse, 1e-9);
+}
+
 }  // namespace
 }  // namespace marblebot::perception

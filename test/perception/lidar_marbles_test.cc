@@ -10,6 +10,7 @@
 #include <numbers>
 #include <utility>
 
+#include "perception/corner_fit.h"
 #include "synthetic.h"
 
 namespace marblebot::perception {
@@ -349,6 +350,21 @@ TEST(LidarMarbles, AWindowAtTheSweepsEdgeMeetsTheEdgeBound) {
     ASSERT_EQ(unknown.size(), 1u) << side;
     EXPECT_TRUE(unknown[0].first_beam == edge_beam || unknown[0].last_beam == edge_beam) << side;
   }
+}
+
+// explainArc has no sweep to place the window in: it judges it as inside the sweep. An exact
+// arc seen across the axes' diagonal, with σ set so that the aligned corner fits it 1 σ² worse
+// than the circle, passes test 5c (bound −1) and would fail it at the edge's bound (+2).
+TEST(LidarMarbles, ExplainArcJudgesAWindowAsInsideTheSweep) {
+  const Scan scan = makeScan(SyntheticWorld{{}, {{Vec2(6.0, 0.0), kSection}}}, Pose2D{});
+  std::vector<Vec2> arc;
+  for (const ScanPoint& p : scanPoints(scan, Pose2D{})) arc.push_back(p.robot);
+  LidarMarbleConfig config;
+  config.building_axis = Vec2(std::cos(M_PI / 4), std::sin(M_PI / 4));
+  config.noise_sigma = std::sqrt(alignedCornerSse(arc, *config.building_axis));
+  EXPECT_EQ(explainArc(arc, scan.mount, config), "accepted") << config.noise_sigma;
+  config.aligned_corner_chi2 = 1.5;
+  EXPECT_EQ(explainArc(arc, scan.mount, config), "corner along the building's axes fits as well");
 }
 
 // The 45° block of AFarBlockCornerAtHighNoiseIsNoMarble, 4–7 m away and up to 0.3 rad off the
