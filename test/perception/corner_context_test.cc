@@ -109,6 +109,9 @@ TEST(CornerContext, TheFreeCornerWithFacesWeighsFourParameters) {
   EXPECT_FALSE(cornerWithFaces(points, 0, 6, config));
   config.noise_sigma = std::sqrt(one_side / 5.1);
   EXPECT_TRUE(cornerWithFaces(points, 0, 6, config));
+  // ... and before its start only ([4, 10), the segment's last points): one side too.
+  config.noise_sigma = std::sqrt(one_side / 10.0);
+  EXPECT_FALSE(cornerWithFaces(points, 4, 10, config));
 }
 
 }  // namespace
