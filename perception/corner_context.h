@@ -9,7 +9,7 @@
 #include <span>
 
 #include "common/geometry.h"
-#include "perception/lidar_marbles.h"
+#include "perception/lidar_marble_config.h"
 
 namespace marblebot::perception {
 

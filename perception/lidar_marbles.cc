@@ -283,17 +283,6 @@ std::string explainArc(std::span<const Vec2> points, const Vec2& sensor,
   return why;
 }
 
-// Floored, so that a σ of 0 cannot divide by zero.
-double LidarMarbleConfig::noiseVariance() const {
-  const double sigma = std::max(noise_sigma, 1e-4);
-  return sigma * sigma;
-}
-
-double LidarMarbleConfig::sectionRadius() const {
-  const double dz = beam_height - sphere_radius;
-  return std::sqrt(std::max(0.0, sphere_radius * sphere_radius - dz * dz));
-}
-
 std::vector<LidarMarble> detectLidarMarbles(const std::vector<Segment>& segments,
                                             const Vec2& sensor_in_robot, const Pose2D& robot,
                                             const LidarMarbleConfig& config,
