@@ -80,38 +80,37 @@ double rightCornerSse(std::span<const Vec2> points) {
 }
 
 // For fixed directions each face's best line passes through its points' mean, and its SSE is
-// the scatter along the face's normal: nᵀ C n. Prefix sums make each split O(1).
+// the scatter of its points across the face. Prefix sums make each split O(1).
 double alignedCornerSse(std::span<const Vec2> points, const Vec2& axis) {
   const std::size_t n = points.size();
   if (n == 0) return 0.0;
   const Vec2 across(-axis.y(), axis.x());
-  // Coordinates along the two axes, about the first point.
-  std::vector<Vec2> uv(n);
+  // Sums over points[0, k) of the coordinates along (u) and across (v) the axis, about the
+  // first point, and of their squares.
+  struct Sums {
+    double u = 0.0, uu = 0.0, v = 0.0, vv = 0.0;
+  };
+  std::vector<Sums> prefix(n + 1);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 d = points[i] - points[0];
-    uv[i] = Vec2(d.dot(axis), d.dot(across));
+    const double u = d.dot(axis), v = d.dot(across);
+    const Sums& p = prefix[i];
+    prefix[i + 1] = {p.u + u, p.uu + u * u, p.v + v, p.vv + v * v};
   }
-  // Σ of one coordinate and its square over [0, k): the scatter of that coordinate.
-  auto scatterOf = [&](int coordinate) {
-    std::vector<double> sum(n + 1, 0.0), squares(n + 1, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double v = uv[i](coordinate);
-      sum[i + 1] = sum[i] + v;
-      squares[i + 1] = squares[i] + v * v;
-    }
-    return [sum, squares](std::size_t from, std::size_t to) {
-      const double m = static_cast<double>(to - from);
-      if (m < 2.0) return 0.0;
-      const double s = sum[to] - sum[from];
-      return std::max(0.0, squares[to] - squares[from] - s * s / m);
-    };
+  // The SSE of points[from, to) as a face along the axis (its residuals are the v
+  // coordinates) or across it (the u coordinates).
+  auto face = [&](std::size_t from, std::size_t to, bool along_axis) {
+    const double m = static_cast<double>(to - from);
+    if (m < 2.0) return 0.0;
+    const Sums &a = prefix[from], &b = prefix[to];
+    const double sum = along_axis ? b.v - a.v : b.u - a.u;
+    const double squares = along_axis ? b.vv - a.vv : b.uu - a.uu;
+    return std::max(0.0, squares - sum * sum / m);
   };
-  // A face along `axis` has its residuals in the `across` coordinate, and the other way round.
-  const auto along_u = scatterOf(1), along_v = scatterOf(0);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k <= n; ++k) {
-    best = std::min(best, along_u(0, k) + along_v(k, n));
-    best = std::min(best, along_v(0, k) + along_u(k, n));
+    best = std::min(best, face(0, k, true) + face(k, n, false));
+    best = std::min(best, face(0, k, false) + face(k, n, true));
   }
   return best;
 }
