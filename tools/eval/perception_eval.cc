@@ -64,7 +64,9 @@ struct Counts {
   std::vector<double> cam_range_error;  // |D − D_true| / D_true, matched visible marbles
   long pairs = 0, pairs_separated = 0;
   long map_inter = 0, map_union = 0, map_free_inter = 0, map_free_union = 0;
-  std::vector<double> sigma_estimate;                      // m, per sweep
+  std::vector<double> sigma_estimate;    // m, per sweep
+  long axes_sweeps = 0, axes_found = 0;  // the building's axes, per sweep
+  std::vector<double> axes_error;  // rad, against the world's grid axes, modulo a quarter turn
   long fusion_confirmed = 0, fusion_confirmed_real = 0;    // tracks, judged once each
   long fusion_candidates = 0, fusion_candidates_real = 0;  // lidar-only, published unconfirmed
   long fusion_seen = 0, fusion_seen_found = 0, fusion_seen_confirmed = 0;
@@ -101,11 +103,14 @@ struct Counts {
                         {&fusion_seen_found, o.fusion_seen_found},
                         {&fusion_seen_confirmed, o.fusion_seen_confirmed},
                         {&fusion_lidar_only, o.fusion_lidar_only},
-                        {&fusion_lidar_only_found, o.fusion_lidar_only_found}})
+                        {&fusion_lidar_only_found, o.fusion_lidar_only_found},
+                        {&axes_sweeps, o.axes_sweeps},
+                        {&axes_found, o.axes_found}})
       *a += b;
     for (auto [a, b] : {std::pair{&lidar_error, &o.lidar_error},
                         {&cam_range_error, &o.cam_range_error},
-                        {&sigma_estimate, &o.sigma_estimate}})
+                        {&sigma_estimate, &o.sigma_estimate},
+                        {&axes_error, &o.axes_error}})
       a->insert(a->end(), b->begin(), b->end());
     return *this;
   }
@@ -561,6 +566,14 @@ Counts runSeed(const World& world, const FreeSpace& free, const WallTruth& walls
     Pipeline pipeline(config);  // fresh: each pose is scored alone
     const ScanResult result = pipeline.processScan(0, data.scan, pose);
     counts.sigma_estimate.push_back(result.noise_sigma);
+    // A world image's walls run along its grid: the axes found (robot frame) against those.
+    ++counts.axes_sweeps;
+    if (result.building_axis) {
+      ++counts.axes_found;
+      const double world_angle =
+          std::atan2(result.building_axis->y(), result.building_axis->x()) + pose.theta;
+      counts.axes_error.push_back(std::abs(std::remainder(world_angle, M_PI / 2)));
+    }
     if (o.scores("lines"))
       scoreLinesAt(walls, pipeline, data, pose, result, noise, seed * 1000003 + i, o.diagnose,
                    &counts);
@@ -626,6 +639,10 @@ std::vector<Metric> metrics(const Counts& c, double noise) {
       {"lidar sigma estimate 5 %", quantile(c.sigma_estimate, 0.05), "m", Better::kNone});
   rows.push_back(
       {"lidar sigma estimate 95 %", quantile(c.sigma_estimate, 0.95), "m", Better::kNone});
+  rows.push_back(
+      {"building axes found", ratio(c.axes_found, c.axes_sweeps), "ratio", Better::kHigher});
+  rows.push_back({"building axes error median", quantile(c.axes_error, 0.5), "rad", Better::kNone});
+  rows.push_back({"building axes error 95 %", quantile(c.axes_error, 0.95), "rad", Better::kNone});
   rows.push_back({"lidar marbles visible", double(c.lidar_visible), "count", Better::kNone});
   rows.push_back({"lidar recall", ratio(c.lidar_found, c.lidar_visible), "ratio", Better::kHigher});
   rows.push_back({"lidar recall at walls", ratio(c.lidar_wall_found, c.lidar_wall_visible), "ratio",
