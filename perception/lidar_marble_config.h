@@ -30,7 +30,9 @@ struct LidarMarbleConfig {
   // a corner with its faces along them has two parameters, as many as the circle.
   std::optional<Vec2> building_axis;  // robot frame, unit
   double aligned_corner_chi2 = -1.0;  // (SSE aligned corner − SSE circle) / σ² at least this
-  double aligned_edge_chi2 = 2.0;     // ... for a window at the sweep's first or last beam
+  double aligned_short_chi2 = 0.0;    // ... for a window of at most `aligned_short_points`
+  int aligned_short_points = 6;       //     points (0: off), where the other corner tests are weak
+  double aligned_edge_chi2 = 3.0;     // ... for a window at the sweep's first or last beam
   int aligned_faces_context = 4;      // points beyond the window's ends for test 6c (0: off)
   double aligned_faces_z = 2.0;       // ... the aligned corner explaining window + context
                                       // below this χ² quantile makes it a block's corner
@@ -54,6 +56,9 @@ struct LidarMarbleConfig {
   double sectionRadius() const;
   double noiseVariance() const;  // σ² of the model tests, m²
   double allowedRms() const { return rms_base + 1.5 * noise_sigma; }
+  // How much worse than the circle the aligned corner must fit a window of `points` points
+  // (test 5c): the strictest of the bounds that apply to it, in σ².
+  double alignedCornerBound(std::size_t points, bool at_sweep_edge) const;
 };
 
 }  // namespace marblebot::perception

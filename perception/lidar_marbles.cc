@@ -139,11 +139,11 @@ std::optional<Candidate> tryWindow(std::span<const Vec2> points, const Vec2& sen
   if ((rightCornerSse(points) - sse(fixed.rms)) / s2 < config.right_corner_chi2)
     return reject("right-angled corner fits as well");
   // ... nor a right-angled corner with its faces along the building's axes (as many
-  // parameters as the circle). A window at the sweep's edge has no context on that side for
-  // the corner-with-faces tests, so there the circle must fit clearly better by itself.
+  // parameters as the circle), by a bound that is stricter for a short window and at the
+  // sweep's edge (LidarMarbleConfig::alignedCornerBound).
   if (config.building_axis) {
     const double worse = (alignedCornerSse(points, *config.building_axis) - sse(fixed.rms)) / s2;
-    if (worse < (at_sweep_edge ? config.aligned_edge_chi2 : config.aligned_corner_chi2))
+    if (worse < config.alignedCornerBound(points.size(), at_sweep_edge))
       return reject("corner along the building's axes fits as well");
   }
   Candidate c;

@@ -287,13 +287,64 @@ TEST(LidarMarbles, ACornerAlongTheBuildingsAxesFitsAFarBlocksPointsBetterThanACi
   EXPECT_LE(with_test, without_test / 3) << "of 600 sweeps, " << without_test << " without it";
 }
 
+// A window of at most `aligned_short_points` points meets `aligned_short_chi2`, a longer one
+// `aligned_corner_chi2`: with the short bound out of reach, a marble seen by 5 or 6 beams
+// 6–9.6 m away is lost and one 3 m away (over 6 beams) is still found; with no window short, all
+// are found.
+TEST(LidarMarbles, AShortWindowMeetsTheShortBound) {
+  LidarMarbleConfig config;
+  config.building_axis = Vec2(1.0, 0.0);
+  config.aligned_short_chi2 = 1e9;
+  LidarMarbleConfig no_short = config;
+  no_short.aligned_short_points = 0;
+  auto detections = [](const Scan& scan, const LidarMarbleConfig& c) {
+    return detectLidarMarbles(splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment),
+                              scan.mount, Pose2D{}, c);
+  };
+  int cases[2] = {0, 0};               // 5 and 6 beams
+  for (double bearing : {0.1, 0.111})  // on a beam, and half-way between two beams
+    for (double d = 6.0; d < 9.6; d += 0.05) {
+      const Vec2 centre = d * Vec2(std::cos(bearing), std::sin(bearing));
+      const Scan scan = makeScan(SyntheticWorld{{}, {{centre, kSection}}}, Pose2D{});
+      const auto segments = splitSegments(scanPoints(scan, Pose2D{}), scan.angle_increment);
+      if (segments.size() != 1 || segments[0].size() < 5 || segments[0].size() > 6) continue;
+      ++cases[segments[0].size() - 5];
+      EXPECT_TRUE(detections(scan, config).empty()) << d;
+      const auto found = detections(scan, no_short);
+      ASSERT_EQ(found.size(), 1u) << d;
+      EXPECT_LT((found[0].world - centre).norm(), 0.05) << d;
+    }
+  EXPECT_GE(cases[0], 3);
+  EXPECT_GE(cases[1], 3);
+  const Vec2 near(3.0, 0.3);
+  const auto found = detections(makeScan(SyntheticWorld{{}, {{near, kSection}}}, Pose2D{}), config);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_GT(found[0].npoints, config.aligned_short_points);
+  EXPECT_LT((found[0].world - near).norm(), 0.05);
+}
+
+// On far block corners, where windows hold 5–8 points, the short bound takes a part of what
+// the general bound lets through (the window's own tests alone).
+TEST(LidarMarbles, TheShortBoundTakesFarBlockCornersTheGeneralBoundPasses) {
+  LidarMarbleConfig with = contextTestsOff();
+  with.right_corner_chi2 = -std::numeric_limits<double>::infinity();
+  with.building_axis = Vec2(1.0, 0.0);
+  LidarMarbleConfig without = with;
+  without.aligned_short_points = 0;
+  const int with_bound = farBlockDetections(with);
+  const int without_bound = farBlockDetections(without);
+  EXPECT_LE(with_bound, without_bound - 4) << "of 600 sweeps";
+  std::cerr << "far block corners passing: " << with_bound << " with the short bound, "
+            << without_bound << " without\n";
+}
+
 // The aligned corner with the window's context (test 6c) alone, the window's own corner
 // tests off: a 3 m block's faces go on past the window along the axes.
 TEST(LidarMarbles, AlignedFacesBeyondTheWindowRejectAFarBlock) {
   LidarMarbleConfig with = contextTestsOff();
   with.aligned_faces_context = LidarMarbleConfig{}.aligned_faces_context;
-  with.right_corner_chi2 = with.aligned_corner_chi2 = with.aligned_edge_chi2 =
-      -std::numeric_limits<double>::infinity();
+  with.right_corner_chi2 = with.aligned_corner_chi2 = with.aligned_short_chi2 =
+      with.aligned_edge_chi2 = -std::numeric_limits<double>::infinity();
   with.building_axis = Vec2(1.0, 0.0);
   LidarMarbleConfig without = with;
   without.aligned_faces_context = 0;
@@ -354,7 +405,7 @@ TEST(LidarMarbles, AWindowAtTheSweepsEdgeMeetsTheEdgeBound) {
 
 // explainArc has no sweep to place the window in: it judges it as inside the sweep. An exact
 // arc seen across the axes' diagonal, with σ set so that the aligned corner fits it 1 σ² worse
-// than the circle, passes test 5c (bound −1) and would fail it at the edge's bound (+2).
+// than the circle, passes test 5c (bound −1) and would fail it at the edge's bound (+3).
 TEST(LidarMarbles, ExplainArcJudgesAWindowAsInsideTheSweep) {
   const Scan scan = makeScan(SyntheticWorld{{}, {{Vec2(6.0, 0.0), kSection}}}, Pose2D{});
   std::vector<Vec2> arc;

@@ -304,7 +304,7 @@ TEST(Pipeline, TheLidarMarbleTestsUseTheSweepsAxes) {
   on.lidar.wall_run_points = 1000;
   on.lidar.right_corner_chi2 = -std::numeric_limits<double>::infinity();
   PipelineConfig off = on;
-  off.lidar.aligned_corner_chi2 = off.lidar.aligned_edge_chi2 =
+  off.lidar.aligned_corner_chi2 = off.lidar.aligned_short_chi2 = off.lidar.aligned_edge_chi2 =
       -std::numeric_limits<double>::infinity();
   off.lidar.aligned_faces_context = 0;
   auto detections = [](const PipelineConfig& config) {
