@@ -27,7 +27,8 @@ struct LidarMarbleConfig {
   double right_corner_chi2 = -1.0;    // (SSE right-angled corner − SSE circle) / σ² at
                                       // least this (−inf: off)
   // The building's axes (per sweep, perception/building_axes.h; nullopt: tests 5c, 6c off):
-  // a corner with its faces along them has two parameters, as many as the circle.
+  // a corner with its faces along them has two parameters, as many as the circle. The short
+  // and edge bounds were tuned on seeds 1–20 (docs/benchmarks.md, seventh pass).
   std::optional<Vec2> building_axis;  // robot frame, unit
   double aligned_corner_chi2 = -1.0;  // (SSE aligned corner − SSE circle) / σ² at least this
   double aligned_short_chi2 = 0.0;    // ... for a window of at most `aligned_short_points`

@@ -15,8 +15,9 @@
 //    meeting at a corner do not explain them significantly better than the circle (sums of
 //    squares in units of σ²: the tests weigh what the points can tell at this noise),
 //  - a right-angled corner with its faces along the building's axes (known from the
-//    sweep's walls, perception/building_axes.h) fits no better than the circle, and at
-//    the sweep's first or last beam clearly worse,
+//    sweep's walls, perception/building_axes.h) fits no better than the circle less σ²,
+//    in a window of at most 6 points no better than the circle, and at the sweep's first
+//    or last beam clearly worse,
 //  - two straight faces do not explain the window with two points beyond each end, nor
 //    the aligned corner with four (a block's corner seen far away, its faces going on
 //    past the window),
